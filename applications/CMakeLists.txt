@@ -1,0 +1,3 @@
+add_subdirectory(solvers/msphFoam)
+add_subdirectory(utilities/blockParticles)
+add_subdirectory(utilities/msphToVTK)

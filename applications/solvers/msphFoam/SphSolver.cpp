@@ -1,0 +1,289 @@
+#include "SphSolver.hpp"
+
+#include "particles/PhysicalProperties.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace msph {
+
+namespace fs = std::filesystem;
+
+template <int dim>
+SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlDict)
+    : caseDir_(caseDir), runTime_(controlDict, caseDir) {
+    logInterval_ = controlDict.getOrDefault<long>("logInterval", 100);
+    if (logInterval_ < 1) controlDict.fatal(controlDict.entry("logInterval"), "must be at least 1 (steps)");
+
+    const PhysicalProperties<dim> props(Dictionary::read(caseDir + "/constant/physicalProperties"));
+    s_.rho0 = props.rho0;
+    s_.g = props.g;
+    s_.eos = props.eos;
+    const Dictionary blocks = Dictionary::read(caseDir + "/system/blockParticlesDict");
+    s_.dx = blocks.getPositive("dx");
+
+    const Dictionary schemes = Dictionary::read(caseDir + "/system/msphSchemes");
+    readSchemes(schemes);
+    const Dictionary turbulence = Dictionary::read(caseDir + "/constant/turbulenceProperties");
+    turbulence.checkKeys({"model", "artificialCoeffs", "laminarCoeffs", "laminarSPSCoeffs"});
+    pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
+    boundary_ = BoundaryModel<dim>::New(s_, schemes.subDict("boundary"));
+
+    std::vector<double> pRead;
+    P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
+    if (P_.count(fluid) == 0)
+        fatalInput(caseDir + "/" + runTime_.startName() + "/particles/type", 0, "", "the case has no fluid particles");
+    state_.time = runTime_.startTime();
+
+    if (schemes.found("domain")) {
+        const Dictionary& d = schemes.subDict("domain");
+        d.checkKeys({"min", "max"});
+        domainMin_ = d.getVector<dim>("min");
+        domainMax_ = d.getVector<dim>("max");
+    } else {
+        // Default: the initial bounding box grown by its own size each way.
+        domainMin_ = domainMax_ = P_.x[0];
+        for (const auto& x : P_.x) {
+            domainMin_ = domainMin_.cwiseMin(x);
+            domainMax_ = domainMax_.cwiseMax(x);
+        }
+        const Vector<dim> size = domainMax_ - domainMin_;
+        domainMin_ -= size;
+        domainMax_ += size;
+    }
+    readFunctionObjects();
+}
+
+template <int dim>
+void SphSolver<dim>::readSchemes(const Dictionary& d) {
+    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "densityFilter", "xsph", "timeScheme", "CFL",
+                 "boundary", "domain"});
+    s_.kernel = d.get<std::string>("kernel");
+    const auto kernel = SmoothingKernel::New(d, dim);
+    s_.support = kernel->support();
+
+    const Dictionary& hd = d.subDictOrEmpty("smoothingLength");
+    hd.checkKeys({"hdx"});
+    s_.h = hd.getPositiveOrDefault("hdx", 1.25) * s_.dx;
+    s_.eta2 = 0.01 * s_.h * s_.h;
+    skin_ = 0.2 * s_.h;
+
+    if (d.found("kernelCorrection") && d.get<std::string>("kernelCorrection") != "none")
+        d.fatal(d.entry("kernelCorrection"),
+                "unknown kernel correction '" + d.get<std::string>("kernelCorrection") + "'\nValid kernel corrections are: none");
+    if (d.found("densityFilter")) {
+        const Dictionary& f = d.subDict("densityFilter");
+        f.checkKeys({"type"});
+        if (f.get<std::string>("type") != "none")
+            f.fatal(f.entry("type"), "unknown density filter '" + f.get<std::string>("type") +
+                                         "'\nValid density filters are: none");
+    }
+    const Dictionary& x = d.subDictOrEmpty("xsph");
+    x.checkKeys({"epsilon"});
+    s_.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);
+    if (s_.xsphEpsilon > 1) x.fatal(x.entry("epsilon"), "must lie in [0, 1]");
+    const std::string scheme = d.getOrDefault<std::string>("timeScheme", "predictorCorrector");
+    if (scheme != "predictorCorrector")
+        d.fatal(d.entry("timeScheme"), "unknown time scheme '" + scheme + "'\nValid time schemes are: predictorCorrector");
+    cfl_ = d.getPositiveOrDefault("CFL", 0.3);
+    if (cfl_ > 1) d.fatal(d.entry("CFL"), "must lie in (0, 1]");
+}
+
+template <int dim>
+void SphSolver<dim>::readFunctionObjects() {
+    const std::string file = caseDir_ + "/system/probesDict";
+    if (!fs::exists(file)) return;
+    const Dictionary d = Dictionary::read(file);
+    for (const Entry& e : d.entries()) {
+        if (e.keyword == "FoamFile") continue;
+        if (!e.isDict()) d.fatal(e, "expected a function-object dictionary '{ type ...; }'");
+        const std::string out = caseDir_ + "/postProcessing/" + e.keyword + "/" + runTime_.startName();
+        const typename FunctionObject<dim>::Context context{e.keyword, out, s_};
+        functions_.push_back(FunctionObject<dim>::table().lookup(*e.dict, "type")(context, *e.dict));
+    }
+}
+
+template <int dim>
+void SphSolver<dim>::refreshCells(bool force) {
+    if (!force) {
+        double maxDisp2 = 0;
+        for (std::size_t a = 0; a < P_.size(); ++a) maxDisp2 = std::max(maxDisp2, (P_.x[a] - xBuild_[a]).squaredNorm());
+        if (4 * maxDisp2 < skin_ * skin_) return;
+    }
+    cells_.build(P_.x, s_.support * s_.h + skin_);
+    P_.permute(cells_.cellOrder());
+    cells_.particlesWereSorted();
+    xBuild_ = P_.x;
+}
+
+template <int dim>
+void SphSolver<dim>::updateEquationOfState() {
+    const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        p_[a] = s_.eos.pressure(P_.rho[a]);
+        c_[a] = s_.eos.soundSpeed(P_.rho[a]);
+    }
+}
+
+template <int dim>
+void SphSolver<dim>::computeRates(PassOutput<dim>& out) {
+    updateEquationOfState();
+    pass_->compute(PassInput<dim>{P_, p_, c_, cells_}, out);
+}
+
+template <int dim>
+void SphSolver<dim>::advance(double f) {
+    const std::size_t n = P_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+        P_.rho[a] = rho0_[a] + f * drhodt_[a];
+        if (P_.type[a] != fluid) continue;
+        P_.x[a] = x0_[a] + f * U_[a];
+        P_.u[a] = u0_[a] + f * dudt_[a];
+    }
+    boundary_->correct(P_);
+}
+
+template <int dim>
+double SphSolver<dim>::chooseDeltaT(const PassOutput<dim>& rates, double target) const {
+    double dt = rates.dtCFL;
+    if (rates.maxForce > 0) dt = std::min(dt, std::sqrt(s_.h / rates.maxForce));
+    dt *= cfl_;
+    // Land on the next write time (OpenFOAM's adjustTimeStep): take the rest
+    // when it fits, or split the last two steps evenly.
+    const double remaining = target - state_.time;
+    if (remaining <= dt * (1 + 1e-9)) return remaining;
+    if (remaining < 2 * dt) return 0.5 * remaining;
+    return dt;
+}
+
+template <int dim>
+std::string SphSolver<dim>::checkHealth() const {
+    char buf[256];
+    for (std::size_t a = 0; a < P_.size(); ++a) {
+        const bool finite = P_.x[a].allFinite() && P_.u[a].allFinite() && std::isfinite(P_.rho[a]);
+        if (!finite) {
+            std::snprintf(buf, sizeof buf, "particle %lld has a non-finite position, velocity or density",
+                          static_cast<long long>(P_.id[a]));
+            return buf;
+        }
+        if (P_.type[a] != fluid) continue;
+        if (std::abs(P_.rho[a] / s_.rho0 - 1) > 0.3) {
+            std::snprintf(buf, sizeof buf,
+                          "fluid particle %lld has density %g, more than 30%% from rho0 = %g (time step too large, "
+                          "or c0 too small for the flow?)",
+                          static_cast<long long>(P_.id[a]), P_.rho[a], s_.rho0);
+            return buf;
+        }
+        for (int d = 0; d < dim; ++d)
+            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) {
+                std::snprintf(buf, sizeof buf, "fluid particle %lld left the domain (crossed a wall?) at component %d = %g",
+                              static_cast<long long>(P_.id[a]), d, P_.x[a][d]);
+                return buf;
+            }
+    }
+    return {};
+}
+
+template <int dim>
+void SphSolver<dim>::write() {
+    updateEquationOfState();
+    const std::string name = runTime_.timeName(state_.time);
+    writeTimeDirectory<dim>(caseDir_, name, P_, p_, state_, runTime_.binary(), runTime_.writePrecision());
+    std::cout << "Writing time " << name << std::endl;
+}
+
+template <int dim>
+void SphSolver<dim>::run() {
+    const std::size_t n = P_.size();
+    x0_.resize(n);
+    u0_.resize(n);
+    rho0_.resize(n);
+    p_.resize(n);
+    c_.resize(n);
+    drhodt_.resize(n);
+    dudt_.resize(n);
+    U_.resize(n);
+    boundary_->correct(P_);
+    refreshCells(true);
+
+    std::cout << "Particles: " << n << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
+              << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
+              << " m/s, threads = " << omp_get_max_threads() << "\n"
+              << "Starting time loop at t = " << state_.time << " s, end time " << runTime_.endTime() << " s\n"
+              << std::flush;
+
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double tStart = state_.time;
+    const long stepStart = state_.step;
+    double nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    double dtFirst = 0;
+    PassOutput<dim> rates{drhodt_, dudt_, U_};
+
+    while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
+        refreshCells(false);
+        x0_ = P_.x;
+        u0_ = P_.u;
+        rho0_ = P_.rho;
+
+        computeRates(rates);  // stage 1 at state n
+        const double dt = chooseDeltaT(rates, nextWrite);
+        if (dtFirst == 0) dtFirst = dt;
+        advance(0.5 * dt);
+        computeRates(rates);  // stage 2 at the mid-point
+        advance(dt);
+
+        const double tOld = state_.time;
+        state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
+        state_.deltaT = dt;
+        ++state_.step;
+
+        std::string problem = checkHealth();
+        if (problem.empty() && dt < 1e-4 * dtFirst && state_.time < nextWrite)
+            problem = "the time step collapsed to " + std::to_string(dt) + " s (from " + std::to_string(dtFirst) + " s)";
+        if (!problem.empty()) {
+            P_.x = x0_;
+            P_.u = u0_;
+            P_.rho = rho0_;
+            state_.time = tOld;
+            --state_.step;
+            write();
+            throw FatalError("step " + std::to_string(state_.step + 1) + " at t = " + std::to_string(tOld) +
+                             " s: " + problem + "\nThe last good state was written to " + caseDir_ + "/" +
+                             runTime_.timeName(tOld));
+        }
+
+        if (!functions_.empty() || onStep) {
+            const SolverView<dim> view{P_, p_, cells_, s_, state_.time, state_.step};
+            for (auto& f : functions_) f->execute(view);
+            if (onStep) onStep(view);
+        }
+        if (state_.time >= nextWrite) {
+            write();
+            nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+        }
+        if ((state_.step - stepStart) % logInterval_ == 0) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            const double rate = static_cast<double>(n) * static_cast<double>(state_.step - stepStart) / std::max(wall, 1e-9);
+            const double eta = wall * (runTime_.endTime() - state_.time) / std::max(state_.time - tStart, 1e-300);
+            std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s\n",
+                        state_.time, dt, state_.step, rate, eta);
+            std::fflush(stdout);
+        }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    const long steps = state_.step - stepStart;
+    std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s\n", steps, n, wall,
+                static_cast<double>(n) * steps / std::max(wall, 1e-9));
+}
+
+template class SphSolver<2>;
+template class SphSolver<3>;
+
+}  // namespace msph

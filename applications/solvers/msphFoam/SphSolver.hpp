@@ -1,0 +1,76 @@
+// mSPH: the msphFoam solver loop (weakly compressible SPH).
+//
+// read case -> construct models -> each step: refresh the cell list when the
+// skin requires it -> stage 1 at state n (its rates give dt, Eq. 30) -> half
+// step -> stage 2 -> full step from state n (explicit midpoint, Eqs. 25-29)
+// -> health check -> function objects -> write at write times.
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "core/Time.hpp"
+#include "particles/ParticleIO.hpp"
+#include "particles/SphModels.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace msph {
+
+template <int dim>
+class SphSolver {
+public:
+    //- Reads the case; the libraries of controlDict must be loaded already.
+    SphSolver(const std::string& caseDir, const Dictionary& controlDict);
+
+    //- Run to endTime. A failed health check writes the last good state,
+    //  then throws FatalError with the diagnosis.
+    void run();
+
+    const ParticleSet<dim>& particles() const { return P_; }
+    const std::vector<double>& pressure() const { return p_; }
+    const SphSettings<dim>& settings() const { return s_; }
+    double time() const { return state_.time; }
+    long steps() const { return state_.step; }
+
+    //- Called after every step (tests use it to sample).
+    std::function<void(const SolverView<dim>&)> onStep;
+
+private:
+    void readSchemes(const Dictionary& schemes);
+    void readFunctionObjects();
+    void refreshCells(bool force);
+    void updateEquationOfState();
+    void computeRates(PassOutput<dim>& out);
+    void advance(double fraction);
+    double chooseDeltaT(const PassOutput<dim>& rates, double target) const;
+    std::string checkHealth() const;
+    void write();
+
+    std::string caseDir_;
+    Time runTime_;
+    SphSettings<dim> s_;
+    double cfl_ = 0.3;
+    double skin_ = 0;
+    long logInterval_ = 100;
+    Vector<dim> domainMin_, domainMax_;
+
+    std::unique_ptr<InteractionPass<dim>> pass_;
+    std::unique_ptr<BoundaryModel<dim>> boundary_;
+    std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;
+
+    ParticleSet<dim> P_;
+    TimeState state_;
+    CellList<dim> cells_;
+    std::vector<Vector<dim>> xBuild_;
+    std::vector<Vector<dim>> x0_, u0_;
+    std::vector<double> rho0_;
+    std::vector<double> p_, c_, drhodt_;
+    std::vector<Vector<dim>> dudt_, U_;
+};
+
+extern template class SphSolver<2>;
+extern template class SphSolver<3>;
+
+}  // namespace msph

@@ -1,0 +1,30 @@
+// msphFoam: weakly compressible SPH solver for free-surface flows.
+// Reads system/{controlDict,msphSchemes,blockParticlesDict,probesDict} and
+// constant/{physicalProperties,turbulenceProperties}, starts from the
+// startTime (or latestTime) directory, writes time directories.
+#include "SphSolver.hpp"
+
+#include "core/Application.hpp"
+#include "core/Libraries.hpp"
+#include "particles/ParticleIO.hpp"
+
+int main(int argc, char** argv) {
+    msph::Application app("msphFoam", "Weakly compressible SPH solver (mSPH): runs the case from its start time to endTime.");
+    return app.run([&] {
+        msph::Arguments args;
+        if (!app.parse(argc, argv, args)) return 0;
+        const msph::Dictionary controlDict = msph::Dictionary::read(args.path("system/controlDict"));
+        msph::loadLibraries(controlDict);
+        app.banner(args);
+        const msph::Time probe(controlDict, args.caseDir);
+        const int dim = msph::readDimension(args.caseDir, probe.startName());
+        if (dim == 2) {
+            msph::SphSolver<2> solver(args.caseDir, controlDict);
+            solver.run();
+        } else {
+            msph::SphSolver<3> solver(args.caseDir, controlDict);
+            solver.run();
+        }
+        return 0;
+    });
+}

@@ -1,0 +1,2 @@
+add_executable(blockParticles blockParticles.cpp)
+target_link_libraries(blockParticles PRIVATE msphParticles)

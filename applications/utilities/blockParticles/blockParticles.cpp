@@ -1,0 +1,146 @@
+// blockParticles: fills the case's blocks with particles and writes the
+// start-time directory (OpenFOAM's blockMesh, for particles).
+//
+// system/blockParticlesDict:
+//   dimension 2;
+//   dx        0.0047625;            // particle spacing [m]
+//   fluid                            // lattices at (i + 1/2) dx from the faces
+//   {
+//       column { type box; min (0 0); max (0.05715 0.1143); }
+//   }
+//   walls                            // the box's inner faces are the wall faces
+//   {
+//       tank { type box; min (0 0); max (0.4572 0.2286); layers 2; layout lattice; open (yMax); }
+//   }
+//
+// Fluid starts at hydrostatic density below the top of its block; boundary
+// particles beneath and beside a block (within the wall thickness plus dx of
+// it) likewise, other boundary particles at rho0 (NUMERICS.md).
+#include "core/Application.hpp"
+#include "core/Libraries.hpp"
+#include "core/Time.hpp"
+#include "particles/ParticleGenerators.hpp"
+#include "particles/ParticleIO.hpp"
+#include "particles/PhysicalProperties.hpp"
+
+#include <iostream>
+
+namespace msph {
+namespace {
+
+template <int dim>
+struct FluidBlock {
+    Vector<dim> min, max;
+};
+
+template <int dim>
+void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
+    dict.checkKeys({"dimension", "dx", "fluid", "walls"});
+    const PhysicalProperties<dim> props(Dictionary::read(args.path("constant/physicalProperties")));
+    const double dx = dict.getPositive("dx");
+    const double rho0 = props.rho0;
+    const double mass = rho0 * std::pow(dx, dim);
+    const double gMag = props.g.norm();
+    const Vector<dim> up = gMag > 0 ? Vector<dim>(-props.g / gMag) : Vector<dim>::Unit(dim - 1);
+
+    auto readBox = [&](const Dictionary& b, Vector<dim>& min, Vector<dim>& max) {
+        const std::string type = b.get<std::string>("type");
+        if (type != "box") b.fatal(b.entry("type"), "unknown shape '" + type + "'\nValid shapes are: box");
+        min = b.getVector<dim>("min");
+        max = b.getVector<dim>("max");
+        for (int d = 0; d < dim; ++d)
+            if (max[d] - min[d] < dx) b.fatal(b.entry("max"), "the box must be at least dx wide along every axis");
+    };
+    auto topOf = [&](const Vector<dim>& min, const Vector<dim>& max) {
+        double top = -1e300;
+        for (int corner = 0; corner < (1 << dim); ++corner) {
+            Vector<dim> c;
+            for (int d = 0; d < dim; ++d) c[d] = (corner >> d) & 1 ? max[d] : min[d];
+            top = std::max(top, up.dot(c));
+        }
+        return top;
+    };
+
+    ParticleSet<dim> P;
+    std::vector<FluidBlock<dim>> blocks;
+    const Dictionary& fluidDict = dict.subDict("fluid");
+    for (const Entry& e : fluidDict.entries()) {
+        if (!e.isDict()) fluidDict.fatal(e, "expected a block dictionary '{ type box; min ...; max ...; }'");
+        e.dict->checkKeys({"type", "min", "max"});
+        FluidBlock<dim> b;
+        readBox(*e.dict, b.min, b.max);
+        blocks.push_back(b);
+        const double top = topOf(b.min, b.max);
+        for (const auto& x : fillBox<dim>(b.min, b.max, dx)) {
+            const double depth = top - up.dot(x);
+            P.add(x, Vector<dim>::Zero(), props.eos.density(rho0 * gMag * depth), mass, fluid);
+        }
+    }
+
+    std::size_t nWall = 0;
+    const Dictionary& wallDict = dict.subDictOrEmpty("walls");
+    for (const Entry& e : wallDict.entries()) {
+        if (!e.isDict()) wallDict.fatal(e, "expected a wall dictionary '{ type box; min ...; max ...; layers 2; }'");
+        const Dictionary& w = *e.dict;
+        w.checkKeys({"type", "min", "max", "layers", "layout", "open"});
+        Vector<dim> min, max;
+        readBox(w, min, max);
+        const int layers = w.getOrDefault<int>("layers", 2);
+        if (layers < 2) w.fatal(w.entry("layers"), "dynamic boundaries need at least 2 layers, found " +
+                                                       std::to_string(layers));
+        const std::string layoutName = w.getOrDefault<std::string>("layout", "lattice");
+        if (layoutName != "lattice" && layoutName != "staggered")
+            w.fatal(w.entry("layout"), "unknown layout '" + layoutName + "'\nValid layouts are: lattice staggered");
+        const WallLayout layout = layoutName == "staggered" ? WallLayout::staggered : WallLayout::lattice;
+        std::array<bool, 2 * dim> open{};
+        for (const std::string& face : w.getWordListOrDefault("open")) {
+            const int i = faceIndex(face, dim);
+            if (i < 0)
+                w.fatal(w.entry("open"), "unknown face '" + face + "'\nValid faces are: xMin xMax yMin yMax" +
+                                             std::string(dim == 3 ? " zMin zMax" : ""));
+            open[i] = true;
+        }
+        const double thickness = layers * dx + dx;
+        for (const auto& x : wallBox<dim>(min, max, dx, layers, layout, open)) {
+            double rho = rho0;
+            for (const auto& b : blocks) {
+                bool near = true;
+                for (int d = 0; d < dim; ++d)
+                    near = near && x[d] > b.min[d] - thickness && x[d] < b.max[d] + thickness;
+                const double depth = topOf(b.min, b.max) - up.dot(x);
+                if (near && depth > 0) rho = std::max(rho, props.eos.density(rho0 * gMag * depth));
+            }
+            P.add(x, Vector<dim>::Zero(), rho, mass * wallMassFactor(layout), boundary);
+            ++nWall;
+        }
+    }
+    if (P.count(fluid) == 0) dict.fatal("fluid", "no fluid particles: every fluid block is empty");
+
+    const std::vector<double> p;
+    writeTimeDirectory<dim>(args.caseDir, runTime.startName(), P, p, TimeState{runTime.startTime(), 0, 0},
+                            runTime.binary(), runTime.writePrecision());
+    std::cout << "Fluid particles    : " << P.count(fluid) << "\nBoundary particles : " << nWall
+              << "\nWritten to         : " << runTime.startName() << "/particles" << std::endl;
+}
+
+}  // namespace
+}  // namespace msph
+
+int main(int argc, char** argv) {
+    msph::Application app("blockParticles",
+                          "Fills the fluid blocks and walls of system/blockParticlesDict and writes the start time.");
+    return app.run([&] {
+        msph::Arguments args;
+        if (!app.parse(argc, argv, args)) return 0;
+        const msph::Dictionary controlDict = msph::Dictionary::read(args.path("system/controlDict"));
+        msph::loadLibraries(controlDict);
+        app.banner(args);
+        const msph::Time runTime(controlDict, args.caseDir);
+        const msph::Dictionary dict = msph::Dictionary::read(args.path("system/blockParticlesDict"));
+        const int dim = dict.get<int>("dimension");
+        if (dim == 2) msph::build<2>(args, dict, runTime);
+        else if (dim == 3) msph::build<3>(args, dict, runTime);
+        else dict.fatal(dict.entry("dimension"), "expected 2 or 3, found " + std::to_string(dim));
+        return 0;
+    });
+}

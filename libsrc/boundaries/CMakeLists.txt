@@ -1,0 +1,1 @@
+msph_library(msphBoundaries SOURCES DynamicBoundary.cpp LINK msphParticles)

@@ -1,0 +1,73 @@
+#include "core/Application.hpp"
+
+#include "core/Error.hpp"
+#include "core/Libraries.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace msph {
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+std::string Arguments::path(const std::string& relative) const { return (fs::path(caseDir) / relative).string(); }
+
+Application::Application(std::string name, std::string synopsis)
+    : name_(std::move(name)), synopsis_(std::move(synopsis)) {}
+
+bool Application::parse(int argc, char** argv, Arguments& args) {
+    po::options_description all("Options");
+    all.add_options()("case", po::value<std::string>()->default_value("."), "case directory (default: .)")(
+        "help", "print this usage and exit");
+    all.add(extra_);
+    try {
+        // OpenFOAM spells options with a single dash: -case, -latestTime.
+        const auto style = po::command_line_style::unix_style | po::command_line_style::allow_long_disguise;
+        po::store(po::command_line_parser(argc, argv).options(all).style(style).run(), args.options);
+        po::notify(args.options);
+    } catch (const po::error& e) {
+        throw FatalError("command line: " + std::string(e.what()) + " (try -help)");
+    }
+    if (args.has("help")) {
+        std::cout << "Usage: " << name_ << " [OPTIONS]\n" << synopsis_ << "\n\n";
+        for (const auto& opt : all.options()) {
+            std::string fmt = opt->format_name();
+            if (fmt.rfind("--", 0) == 0) fmt = fmt.substr(1);
+            std::string param = opt->format_parameter();
+            std::printf("  %-28s %s\n", (fmt + (param.empty() ? "" : " " + param)).c_str(), opt->description().c_str());
+        }
+        return false;
+    }
+    args.caseDir = args.options["case"].as<std::string>();
+    if (!fs::is_directory(args.caseDir))
+        throw FatalError("command line: -case: case directory '" + args.caseDir + "' does not exist");
+    return true;
+}
+
+void Application::banner(const Arguments& args) const {
+    std::cout << "/*---------------------------------------------------------------------------*\\\n"
+              << "  mSPH: weakly compressible SPH for violent free-surface flows\n"
+              << "  Application : " << name_ << "\n"
+              << "  Case        : " << fs::absolute(args.caseDir).lexically_normal().string() << "\n"
+              << "  Libraries   :";
+    if (loadedLibraries().empty()) std::cout << " (none)";
+    for (const std::string& lib : loadedLibraries()) std::cout << ' ' << lib;
+    std::cout << "\n\\*---------------------------------------------------------------------------*/\n" << std::flush;
+}
+
+int Application::run(const std::function<int()>& body) const {
+    try {
+        return body();
+    } catch (const FatalError& e) {
+        std::cout << std::flush;
+        std::cerr << name_ << ": error: " << e.what() << std::endl;
+    } catch (const std::exception& e) {
+        std::cout << std::flush;
+        std::cerr << name_ << ": error: " << e.what() << std::endl;
+    }
+    return 1;
+}
+
+}  // namespace msph

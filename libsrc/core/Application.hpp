@@ -1,0 +1,49 @@
+// mSPH: what every application shares: OpenFOAM-style arguments (-case DIR,
+// -help, single dash), the banner, and the error handler that turns a
+// FatalError into one clear message and a non-zero exit.
+#pragma once
+
+#include <boost/program_options.hpp>
+
+#include <functional>
+#include <string>
+
+namespace msph {
+
+class Arguments {
+public:
+    std::string caseDir;
+    boost::program_options::variables_map options;
+
+    bool has(const std::string& name) const { return options.count(name) > 0; }
+    template <class T> T get(const std::string& name) const { return options[name].as<T>(); }
+    //- caseDir / relative
+    std::string path(const std::string& relative) const;
+};
+
+class Application {
+public:
+    Application(std::string name, std::string synopsis);
+
+    //- Add application-specific options (beyond -case and -help).
+    boost::program_options::options_description_easy_init addOptions() { return extra_.add_options(); }
+
+    //- Parse; on -help prints usage and returns false. A missing case
+    //  directory or a bad option is a FatalError.
+    bool parse(int argc, char** argv, Arguments& args);
+
+    //- The banner: application, case, libraries loaded.
+    void banner(const Arguments& args) const;
+
+    //- Runs body, printing a FatalError as "<app>: error: <message>" on
+    //  stderr and returning 1; never lets an exception escape.
+    int run(const std::function<int()>& body) const;
+
+    const std::string& name() const { return name_; }
+
+private:
+    std::string name_, synopsis_;
+    boost::program_options::options_description extra_{"Options"};
+};
+
+}  // namespace msph

@@ -1,0 +1,44 @@
+// mSPH: simulated time and write control (system/controlDict).
+//
+//   startFrom      startTime | latestTime;
+//   startTime      0;
+//   endTime        0.2;
+//   writeInterval  0.01;        // simulated seconds
+//   writeFormat    ascii | binary;
+//   writePrecision 8;
+//   timePrecision  6;           // significant digits of time-directory names
+#pragma once
+
+#include "core/Dictionary.hpp"
+
+#include <string>
+#include <vector>
+
+namespace msph {
+
+class Time {
+public:
+    Time(const Dictionary& controlDict, const std::string& caseDir);
+
+    //- Numeric time directories of a case holding particles/, ascending.
+    static std::vector<std::string> timeDirectories(const std::string& caseDir);
+
+    double startTime() const { return startTime_; }
+    double endTime() const { return endTime_; }
+    double writeInterval() const { return writeInterval_; }
+    bool binary() const { return binary_; }
+    int writePrecision() const { return writePrecision_; }
+    const std::string& startName() const { return startName_; }
+
+    //- The first write time strictly after t.
+    double nextWriteTime(double t) const;
+    std::string timeName(double t) const;
+
+private:
+    double startTime_ = 0, endTime_ = 0, writeInterval_ = 0;
+    bool binary_ = false;
+    int writePrecision_ = 8, timePrecision_ = 6;
+    std::string startName_;
+};
+
+}  // namespace msph

@@ -1,0 +1,1 @@
+msph_library(msphKernels SOURCES Kernels.cpp LINK msphParticles)

@@ -1,0 +1,3 @@
+msph_library(msphParticles
+  SOURCES SphModels.cpp ParticleIO.cpp ParticleGenerators.cpp PhysicalProperties.cpp
+  LINK msphCore OpenMP::OpenMP_CXX)

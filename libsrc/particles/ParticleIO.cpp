@@ -1,0 +1,132 @@
+#include "particles/ParticleIO.hpp"
+
+#include "core/Dictionary.hpp"
+#include "core/FieldIO.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace msph {
+
+namespace fs = std::filesystem;
+
+int readDimension(const std::string& caseDir, const std::string& timeName) {
+    const Dictionary d = Dictionary::read((fs::path(caseDir) / timeName / "uniform" / "time").string());
+    const int dim = d.get<int>("dimension");
+    if (dim != 2 && dim != 3) d.fatal(d.entry("dimension"), "expected 2 or 3");
+    return dim;
+}
+
+template <int dim>
+void writeTimeDirectory(const std::string& caseDir, const std::string& timeName, const ParticleSet<dim>& ps,
+                        const std::vector<double>& p, const TimeState& state, bool binary, int precision) {
+    const fs::path final = fs::path(caseDir) / timeName;
+    const fs::path tmp = fs::path(caseDir) / ("." + timeName + ".writing");
+    fs::remove_all(tmp);
+    fs::create_directories(tmp / "particles");
+    fs::create_directories(tmp / "uniform");
+
+    const auto order = ps.idOrder();
+    const std::size_t n = order.size();
+    std::vector<double> vec(n * dim), scalar(n);
+    std::vector<std::int64_t> label(n);
+    const std::string vclass = dim == 2 ? "vector2DField" : "vectorField";
+    const auto dir = (tmp / "particles").string() + "/";
+
+    auto writeVector = [&](const std::vector<Vector<dim>>& f, const char* name) {
+        for (std::size_t i = 0; i < n; ++i)
+            for (int d = 0; d < dim; ++d) vec[i * dim + d] = f[order[i]][d];
+        writeField(dir + name, name, vclass, vec.data(), n, dim, binary, precision);
+    };
+    auto writeScalar = [&](const std::vector<double>& f, const char* name) {
+        for (std::size_t i = 0; i < n; ++i) scalar[i] = f[order[i]];
+        writeField(dir + name, name, "scalarField", scalar.data(), n, 1, binary, precision);
+    };
+    writeVector(ps.x, "positions");
+    writeVector(ps.u, "U");
+    writeScalar(ps.rho, "rho");
+    writeScalar(ps.m, "mass");
+    if (p.size() == n) writeScalar(p, "p");
+    for (std::size_t i = 0; i < n; ++i) label[i] = ps.type[order[i]];
+    writeLabelField(dir + "type", "type", label.data(), n, binary);
+    for (std::size_t i = 0; i < n; ++i) label[i] = ps.id[order[i]];
+    writeLabelField(dir + "id", "id", label.data(), n, binary);
+
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object time;\n}\n\n"
+                  "value       %.17g;\nname        \"%s\";\nindex       %ld;\ndeltaT      %.17g;\ndimension   %d;\n",
+                  state.time, timeName.c_str(), state.step, state.deltaT, dim);
+    writeFileAtomic((tmp / "uniform" / "time").string(), buf);
+
+    fs::remove_all(final);
+    fs::rename(tmp, final);
+}
+
+template <int dim>
+ParticleSet<dim> readTimeDirectory(const std::string& caseDir, const std::string& timeName, TimeState& state,
+                                   std::vector<double>* p) {
+    const fs::path dir = fs::path(caseDir) / timeName;
+    const std::string timeFile = (dir / "uniform" / "time").string();
+    const Dictionary t = Dictionary::read(timeFile);
+    if (t.get<int>("dimension") != dim)
+        t.fatal(t.entry("dimension"), "expected " + std::to_string(dim) + ", found " + t.entry("dimension").valueText());
+    state.time = t.get<double>("value");
+    state.step = t.get<long>("index");
+    state.deltaT = t.get<double>("deltaT");
+
+    const std::string pdir = (dir / "particles").string() + "/";
+    const FieldData x = readField(pdir + "positions");
+    const std::size_t n = x.count();
+    auto check = [&](const FieldData& f, const std::string& name, int components) {
+        if (f.components != components)
+            fatalInput(pdir + name, 1, "class", "expected " + std::to_string(components) + " components per value");
+        if (f.count() != n)
+            fatalInput(pdir + name, 0, "", "has " + std::to_string(f.count()) + " values, positions has " +
+                                               std::to_string(n));
+    };
+    check(x, "positions", dim);
+    const FieldData U = readField(pdir + "U");
+    check(U, "U", dim);
+    const FieldData rho = readField(pdir + "rho");
+    check(rho, "rho", 1);
+    const FieldData mass = readField(pdir + "mass");
+    check(mass, "mass", 1);
+    const FieldData type = readField(pdir + "type");
+    check(type, "type", 1);
+    const FieldData id = readField(pdir + "id");
+    check(id, "id", 1);
+
+    ParticleSet<dim> ps;
+    ps.x.resize(n);
+    ps.u.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < dim; ++d) {
+            ps.x[i][d] = x.values[i * dim + d];
+            ps.u[i][d] = U.values[i * dim + d];
+        }
+    ps.rho = rho.values;
+    ps.m = mass.values;
+    ps.type.assign(type.labels.begin(), type.labels.end());
+    ps.id = id.labels;
+    for (std::uint8_t ty : ps.type)
+        if (ty > boundary) fatalInput(pdir + "type", 0, "", "unknown particle type " + std::to_string(ty));
+    if (p) {
+        p->clear();
+        if (fs::exists(pdir + "p")) {
+            const FieldData pf = readField(pdir + "p");
+            check(pf, "p", 1);
+            *p = pf.values;
+        }
+    }
+    return ps;
+}
+
+template void writeTimeDirectory<2>(const std::string&, const std::string&, const ParticleSet<2>&,
+                                    const std::vector<double>&, const TimeState&, bool, int);
+template void writeTimeDirectory<3>(const std::string&, const std::string&, const ParticleSet<3>&,
+                                    const std::vector<double>&, const TimeState&, bool, int);
+template ParticleSet<2> readTimeDirectory<2>(const std::string&, const std::string&, TimeState&, std::vector<double>*);
+template ParticleSet<3> readTimeDirectory<3>(const std::string&, const std::string&, TimeState&, std::vector<double>*);
+
+}  // namespace msph

@@ -1,0 +1,135 @@
+// mSPH: the model families a case selects by name, and what they exchange.
+//
+// Each family is an abstract base with a run-time selection table that lives
+// once in msphParticles; the model libraries (msphKernels, msphTurbulence,
+// msphBoundaries, msphSampling) register their types when a case loads them.
+// Dispatch happens once per pass: an InteractionPass is a compiled variant for
+// one (dimension, kernel, viscosity model) combination, chosen at start-up.
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+#include "particles/TaitEquation.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace msph {
+
+//- What every model needs to know of the case, read once by the solver.
+template <int dim>
+struct SphSettings {
+    double dx = 0;            // initial particle spacing [m]
+    double h = 0;             // smoothing length [m] (hdx * dx)
+    double rho0 = 1000;       // reference density [kg/m^3]
+    TaitEquation eos;         // c0, B
+    Vector<dim> g = Vector<dim>::Zero();
+    double eta2 = 0;          // 0.01 h^2, keeps 1/r^2 finite
+    double xsphEpsilon = 0.5; // paper Eq. 24
+    std::string kernel;       // type name of the kernel
+    double support = 2;       // kernel support radius / h
+};
+
+//- A smoothing kernel W(r, h) for one dimension. Built-in kernels are also
+//  small header-only types that the compiled passes inline; this interface is
+//  for look-up by name, tests and tabulation.
+class SmoothingKernel {
+public:
+    virtual ~SmoothingKernel() = default;
+    virtual double support() const = 0;                    // radius / h
+    virtual double W(double r, double h) const = 0;
+    virtual double dWdr(double r, double h) const = 0;
+
+    using Factory = std::function<std::unique_ptr<SmoothingKernel>(int dim)>;
+    static Registry<Factory>& table();
+    static std::unique_ptr<SmoothingKernel> New(const Dictionary& schemes, int dim);
+};
+
+//- The state a pass reads.
+template <int dim>
+struct PassInput {
+    const ParticleSet<dim>& particles;
+    const std::vector<double>& p;  // pressure, per particle
+    const std::vector<double>& c;  // sound speed, per particle
+    const CellList<dim>& cells;
+};
+
+//- What a pass writes: rates per particle and the time-step limits.
+template <int dim>
+struct PassOutput {
+    std::vector<double>& drhodt;
+    std::vector<Vector<dim>>& dudt;
+    std::vector<Vector<dim>>& U;     // transport velocity (XSPH-smoothed)
+    double dtCFL = 0;                // min_a h/(c_a + sigma_a)   (Eq. 30)
+    double maxForce = 0;             // max_a |du_a/dt|
+};
+
+//- The fused interaction pass: continuity, pressure, viscosity (Eqs. 8-9),
+//  XSPH (Eq. 24), for every particle, in one gather sweep.
+template <int dim>
+class InteractionPass {
+public:
+    virtual ~InteractionPass() = default;
+    virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out) const = 0;
+
+    using Factory =
+        std::function<std::unique_ptr<InteractionPass>(const SphSettings<dim>&, const Dictionary& turbulence)>;
+    //- Keyed "<kernel>/<viscosity model>".
+    static Registry<Factory>& table();
+    //- The compiled variant for the kernel of msphSchemes and the `model` of
+    //  constant/turbulenceProperties; errors list the valid names of each.
+    static std::unique_ptr<InteractionPass> New(const SphSettings<dim>& settings, const Dictionary& schemes,
+                                                const Dictionary& turbulence);
+};
+
+//- Boundary treatment applied after each update (e.g. density clamp).
+template <int dim>
+class BoundaryModel {
+public:
+    virtual ~BoundaryModel() = default;
+    virtual void correct(ParticleSet<dim>& particles) const = 0;
+
+    using Factory = std::function<std::unique_ptr<BoundaryModel>(const SphSettings<dim>&, const Dictionary& dict)>;
+    static Registry<Factory>& table();
+    static std::unique_ptr<BoundaryModel> New(const SphSettings<dim>& settings, const Dictionary& dict);
+};
+
+//- What a function object sees after each step.
+template <int dim>
+struct SolverView {
+    const ParticleSet<dim>& particles;
+    const std::vector<double>& p;
+    const CellList<dim>& cells;
+    const SphSettings<dim>& settings;
+    double time;
+    long step;
+};
+
+//- Run-time post-processing (probes, gauges, the surge front), configured in
+//  system/probesDict; writes postProcessing/<name>/<startTime>/<file>.dat.
+template <int dim>
+class FunctionObject {
+public:
+    virtual ~FunctionObject() = default;
+    virtual void execute(const SolverView<dim>& view) = 0;
+
+    struct Context {
+        std::string name;           // the sub-dictionary's keyword
+        std::string outputDir;      // postProcessing/<name>/<startTime>
+        const SphSettings<dim>& settings;
+    };
+    using Factory = std::function<std::unique_ptr<FunctionObject>(const Context&, const Dictionary& dict)>;
+    static Registry<Factory>& table();
+};
+
+extern template class InteractionPass<2>;
+extern template class InteractionPass<3>;
+extern template class BoundaryModel<2>;
+extern template class BoundaryModel<3>;
+extern template class FunctionObject<2>;
+extern template class FunctionObject<3>;
+
+}  // namespace msph

@@ -1,0 +1,1 @@
+msph_library(msphSampling SOURCES SurgeFront.cpp LINK msphParticles)

@@ -1,0 +1,1 @@
+msph_library(msphVTK SOURCES VtuWriter.cpp LINK msphCore VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

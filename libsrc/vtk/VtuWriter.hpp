@@ -1,0 +1,23 @@
+// mSPH: VTU files (VTK's XML writer, appended binary, zlib-compressed) and the
+// ParaView `.series` file that lists them with their times.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace msph {
+
+struct PointArray {
+    std::string name;
+    int components = 1;
+    std::vector<double> values;  // components * points
+};
+
+//- points: 3 coordinates per point (z = 0 in 2D). Each point is a vertex cell.
+void writeVtu(const std::string& path, const std::vector<double>& points, const std::vector<PointArray>& arrays);
+
+//- files: (file name relative to the series file, time)
+void writeSeries(const std::string& path, const std::vector<std::pair<std::string, double>>& files);
+
+}  // namespace msph

@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""Surge front of the 2D dam break against Martin & Moyce (1952).
+
+Reads postProcessing/front/<startTime>/front.dat (time [s], front [m]) of
+one or more cases, plots Z = x/a against T = t sqrt(2g/a) over the experiment
+(validation/front_n2.dat) and prints the paper's statistics (Eqs. 32-33)
+over the experimental points, T = 0 skipped:
+    M = sqrt(sum Z_sim^2 / sum Z_exp^2),  N = sqrt(sum (Z_sim - Z_exp)^2 / sum Z_exp^2)
+Usage: plotFront.py [--no-plot] [--shift dT] [--out front.png] [CASE ...]
+"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+A = 0.05715   # column width [m]
+G = 9.81
+
+
+def read_front(case):
+    files = sorted(glob.glob(os.path.join(case, "postProcessing", "front", "*", "front.dat")),
+                   key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    if not files:
+        sys.exit(f"plotFront: no postProcessing/front/*/front.dat in {case}")
+    data = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in files])
+    t, x = data[:, 0], data[:, 1]
+    return t * np.sqrt(2 * G / A), x / A
+
+
+def statistics(T, Z, Texp, Zexp, shift=0.0):
+    """M and N at the experimental times (T = 0 skipped); `shift` delays the
+    experiment's clock by dT (its release lag), 0 for the raw comparison."""
+    keep = Texp > 0
+    Te, Ze = Texp[keep] + shift, Zexp[keep]
+    if Te.max() > T.max():
+        sys.exit(f"plotFront: the run ends at T = {T.max():.2f}, before the last measurement T = {Te.max():.2f}")
+    Zs = np.interp(Te, T, Z)
+    M = np.sqrt(np.sum(Zs**2) / np.sum(Ze**2))
+    N = np.sqrt(np.sum((Zs - Ze)**2) / np.sum(Ze**2))
+    return M, N
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("cases", nargs="*", default=[here])
+    p.add_argument("--no-plot", action="store_true")
+    p.add_argument("--shift", type=float, default=None, help="also report N_shift with this dT")
+    p.add_argument("--out", default=os.path.join(here, "front.png"))
+    p.add_argument("--experiment", default=os.path.join(here, "validation", "front_n2.dat"))
+    args = p.parse_args()
+
+    exp = np.loadtxt(args.experiment, comments="#")
+    Texp, Zexp = exp[:, 0], exp[:, 1]
+    curves = []
+    for case in args.cases:
+        T, Z = read_front(case)
+        M, N = statistics(T, Z, Texp, Zexp)
+        line = f"{os.path.basename(os.path.abspath(case))}: M = {M:.4f}  N = {N:.4f}"
+        if args.shift is not None:
+            _, Ns = statistics(T, Z, Texp, Zexp, args.shift)
+            line += f"  N_shift(dT={args.shift}) = {Ns:.4f}"
+        print(line)
+        curves.append((case, T, Z, M, N))
+
+    if args.no_plot:
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.plot(Texp, Zexp, "ko", mfc="none", label="Martin & Moyce (1952), $n^2 = 2$")
+    for case, T, Z, M, N in curves:
+        ax.plot(T, Z, "-", label=f"{os.path.basename(os.path.abspath(case))} (N = {N:.3f})")
+    ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
+    ax.set_ylabel(r"$Z = x/a$")
+    ax.set_xlim(0, 3.6)
+    ax.set_ylim(1, 4.6)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left")
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=120)
+    print(f"Plot: {args.out}")
+
+
+if __name__ == "__main__":
+    main()
