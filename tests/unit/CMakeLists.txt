@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(msph_unit_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+    ENVIRONMENT "MSPH_PROJECT_DIR=${CMAKE_SOURCE_DIR}"
+    ENVIRONMENT_MODIFICATION "LD_LIBRARY_PATH=path_list_prepend:${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+
+# A user's own model library, built against the installed headers and loaded
+# by name through LD_LIBRARY_PATH, as the README tells users to do.
+add_library(msphTestUserModel SHARED core/UserModel.cpp)
+target_link_libraries(msphTestUserModel PRIVATE msphParticles)
+set_target_properties(msphTestUserModel PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+msph_unit_test(testCore SOURCES core/testDictionary.cpp core/testRegistry.cpp core/testFieldIO.cpp LINK msphParticles)
+add_dependencies(testCore msphTestUserModel)
+msph_unit_test(testKernels SOURCES kernels/testKernels.cpp LINK msphKernels)
+msph_unit_test(testParticles SOURCES particles/testCellList.cpp particles/testParticles.cpp LINK msphParticles)
+msph_unit_test(testSolver SOURCES solver/testStillWater.cpp LINK msphFoamSolver)
+add_dependencies(testSolver msphKernels msphTurbulence msphBoundaries msphSampling)
+target_compile_definitions(testSolver PRIVATE MSPH_BIN_DIR="${MSPH_PLATFORM_DIR}/bin")
+add_dependencies(testSolver blockParticles)
