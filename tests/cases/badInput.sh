@@ -1,0 +1,92 @@
+#!/bin/bash
+# Bad input gets a clear message whose first line names file, line and key
+# (an unknown type name then lists the valid ones), and a non-zero exit:
+# never a crash, never a hang. Each check breaks a fresh copy of the tutorial.
+. "$(dirname "$0")/caseFunctions.sh"
+scratchCase damBreak2D/SPH
+pristine="$scratch/pristine"
+cp -r . "$pristine"
+checks=0
+
+# expectError "what" "first-line substring" "later-line substring or ''" app [args]
+expectError() {
+    what=$1 first=$2 later=$3
+    shift 3
+    set +e
+    timeout 60 "$@" > "$scratch/stdout" 2> "$scratch/stderr"
+    rc=$?
+    set -e
+    [ "$rc" = 124 ] && fail "$what: $1 hung"
+    [ "$rc" -ge 128 ] && fail "$what: $1 crashed (exit $rc)"
+    [ "$rc" = 0 ] && fail "$what: $1 exited 0"
+    head -n 1 "$scratch/stderr" | grep -qF -- "$first" ||
+        fail "$what: first line of stderr is '$(head -n 1 "$scratch/stderr")', expected '$first'"
+    if [ -n "$later" ]; then grep -qF -- "$later" "$scratch/stderr" || fail "$what: no '$later' in: $(cat "$scratch/stderr")"; fi
+    echo "ok: $what -> $(head -n 1 "$scratch/stderr")"
+    checks=$((checks + 1))
+}
+
+# fresh: restore the pristine case (and its 0/ from blockParticles).
+fresh() {
+    cd "$scratch" && rm -rf case && cp -r "$pristine" case && cd case || exit 1
+}
+
+set -e
+blockParticles > /dev/null || fail "blockParticles on the pristine tutorial"
+rm -rf "$pristine" && cp -r . "$pristine"
+
+fresh
+sed -i 's/^kernel            cubicSpline;/kernel            cubicSpline/' system/msphSchemes
+expectError "missing ;" "system/msphSchemes:9: kernel: missing ';' at the end of line 9" "" msphFoam
+
+fresh
+sed -i 's/^CFL /CFLnumber /' system/msphSchemes
+expectError "unknown keyword" "system/msphSchemes:15: CFLnumber: unknown keyword 'CFLnumber'" "Valid keywords are:" msphFoam
+
+fresh
+sed -i 's/^kernel            cubicSpline;/kernel            cubicSplin;/' system/msphSchemes
+expectError "unknown kernel" "system/msphSchemes:9: kernel: unknown kernel 'cubicSplin'" \
+    "Valid kernels are: cubicSpline quinticSpline wendlandC2" msphFoam
+
+fresh
+sed -i 's/^model             artificial;/model             artificialViscosity;/' constant/turbulenceProperties
+expectError "unknown viscosity model" "constant/turbulenceProperties:9: model: unknown viscosity model 'artificialViscosity'" \
+    "Valid viscosity models are: artificial" msphFoam
+
+fresh
+sed -i 's/type        surgeFront;/type        surgeFrontier;/' system/probesDict
+expectError "unknown function object" "system/probesDict:12: type: unknown function object 'surgeFrontier'" \
+    "Valid function objects are: surgeFront" msphFoam
+
+fresh
+sed -i 's/layout  lattice;/layout  zigzag;/' system/blockParticlesDict
+expectError "unknown wall layout" "system/blockParticlesDict:28: layout: unknown layout 'zigzag'" \
+    "Valid layouts are: lattice staggered" blockParticles
+
+expectError "missing case directory" "-case: case directory '$scratch/nowhere' does not exist" "" \
+    msphFoam -case "$scratch/nowhere"
+
+fresh
+sed -i 's/^libs            (msphKernels/libs            (msphKernelz/' system/controlDict
+expectError "missing library" "system/controlDict:12: libs: cannot load library 'msphKernelz'" "not found in:" msphFoam
+
+fresh
+sed -i 's/^dx          0.0047625;/dx          -0.0047625;/' system/blockParticlesDict
+expectError "negative dx" "system/blockParticlesDict:11: dx: must be positive, found -0.0047625" "" blockParticles
+
+fresh
+sed -i 's/c0      24;/c0      -24;/' constant/physicalProperties
+expectError "negative c0" "constant/physicalProperties:15: c0: must be positive, found -24" "" msphFoam
+
+fresh
+sed -i 's/max     (0.4572 0.2286);/max     (0.4572 0.2286 0.1);/' system/blockParticlesDict
+expectError "3D vector in a 2D case" "system/blockParticlesDict:26: max: expected a vector of 2 numbers" "" blockParticles
+
+fresh
+printf 'FoamFile { version 2.0; format ascii; class scalarField; object rho; }\n288\n(\n1000\n1000\n)\n' > 0/particles/rho
+expectError "truncated particle file" "0/particles/rho: expected 288 values, found only 2" "" msphFoam
+
+fresh
+expectError "unknown option" "command line:" "-help" msphFoam -cse .
+
+echo "$checks bad-input checks passed"
