@@ -13,6 +13,7 @@
 #include "particles/ParticleSet.hpp"
 #include "particles/TaitEquation.hpp"
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -31,6 +32,15 @@ struct SphSettings {
     double xsphEpsilon = 0.5; // paper Eq. 24
     std::string kernel;       // type name of the kernel
     double support = 2;       // kernel support radius / h
+    bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
+    bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
+
+    //- h_a; the constant h unless variableH.
+    double smoothingLength(double rho_a) const {
+        if (!variableH) return h;
+        const double r = rho0 / rho_a;
+        return h * (dim == 2 ? std::sqrt(r) : std::cbrt(r));
+    }
 };
 
 //- A smoothing kernel W(r, h) for one dimension. Built-in kernels are also
@@ -65,24 +75,44 @@ struct PassOutput {
     std::vector<Vector<dim>>& U;     // transport velocity (XSPH-smoothed)
     double dtCFL = 0;                // min_a h/(c_a + sigma_a)   (Eq. 30)
     double maxForce = 0;             // max_a |du_a/dt|
+    long fallbacks = 0;              // fluid particles whose moment matrix was ill-conditioned
 };
 
-//- The fused interaction pass: continuity, pressure, viscosity (Eqs. 8-9),
-//  XSPH (Eq. 24), for every particle, in one gather sweep.
+//- The right-hand side of one stage: a gather pass where the models need
+//  one (moment matrices, velocity gradient, smoothed velocity), then the fused
+//  interaction pass (continuity, pressure, viscosity, XSPH; Eqs. 8-9, 14-24).
 template <int dim>
 class InteractionPass {
 public:
     virtual ~InteractionPass() = default;
-    virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out) const = 0;
+    virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out) = 0;
+    //- Whether it builds moment matrices (and so can fall back to Shepard).
+    virtual bool usesMomentMatrices() const { return false; }
 
     using Factory =
         std::function<std::unique_ptr<InteractionPass>(const SphSettings<dim>&, const Dictionary& turbulence)>;
-    //- Keyed "<kernel>/<viscosity model>".
+    //- Keyed "<kernel>/<viscosity model>/<kernel correction>".
     static Registry<Factory>& table();
-    //- The compiled variant for the kernel of msphSchemes and the `model` of
-    //  constant/turbulenceProperties; errors list the valid names of each.
+    //- The compiled variant for the kernel and kernelCorrection of
+    //  msphSchemes and the `model` of constant/turbulenceProperties; errors
+    //  list the valid names of each.
     static std::unique_ptr<InteractionPass> New(const SphSettings<dim>& settings, const Dictionary& schemes,
                                                 const Dictionary& turbulence);
+};
+
+//- Density re-initialisation of fluid particles (Eq. 31), a pass of its own
+//  on the state after a full step. Returns the number of fallbacks.
+template <int dim>
+class DensityFilter {
+public:
+    virtual ~DensityFilter() = default;
+    virtual long apply(ParticleSet<dim>& particles, const CellList<dim>& cells) = 0;
+
+    using Factory = std::function<std::unique_ptr<DensityFilter>(const SphSettings<dim>&)>;
+    //- Keyed "<kernel>/<filter kernel>" (shepard | completeness).
+    static Registry<Factory>& table();
+    //- From msphSchemes' densityFilter { type reinitialise; kernel ...; }.
+    static std::unique_ptr<DensityFilter> New(const SphSettings<dim>& settings, const Dictionary& filterDict);
 };
 
 //- Boundary treatment applied after each update (e.g. density clamp).
@@ -127,6 +157,8 @@ public:
 
 extern template class InteractionPass<2>;
 extern template class InteractionPass<3>;
+extern template class DensityFilter<2>;
+extern template class DensityFilter<3>;
 extern template class BoundaryModel<2>;
 extern template class BoundaryModel<3>;
 extern template class FunctionObject<2>;

@@ -1,7 +1,7 @@
 // mSPH: Monaghan's artificial viscosity (paper Eq. 7).
 //   Pi_ab = -alpha c_ab mu_ab / rho_ab  when u_ab . x_ab < 0, else 0
 //   mu_ab = h u_ab . x_ab / (r_ab^2 + eta^2),  c_ab, rho_ab the pair means
-// and the momentum equation gains  -sum_b m_b Pi_ab grad_a W_ab.
+// and the momentum equation gains  -sum_b m_b Pi_ab G_ab.
 //
 //   constant/turbulenceProperties:
 //     model             artificial;
@@ -9,30 +9,32 @@
 #pragma once
 
 #include "core/Dictionary.hpp"
-#include "particles/SphModels.hpp"
+#include "turbulence/PairTerms.hpp"
 
 namespace msph {
 
 struct ArtificialViscosity {
     static constexpr const char* typeName = "artificial";
+    static constexpr bool needsStress = false;
     double alpha = 0.08;
 
-    template <int dim>
-    ArtificialViscosity(const Dictionary& turbulence, const SphSettings<dim>&) {
+    ArtificialViscosity(const Dictionary& turbulence, double /*dx*/) {
         const Dictionary& coeffs = turbulence.subDictOrEmpty("artificialCoeffs");
         coeffs.checkKeys({"alpha"});
         alpha = coeffs.getPositiveOrDefault("alpha", 0.08, true);
     }
 
-    //- The viscous acceleration of a due to b.
     template <int dim>
-    Vector<dim> acceleration(double m_b, double rho_a, double rho_b, double c_a, double c_b, double ux_ab,
-                             double r2, double h, double eta2, const Vector<dim>& gradW_ab) const {
+    Vector<dim> acceleration(const PairTerms<dim>& t) const {
+        const double ux_ab = t.u_ab.dot(t.x_ab);
         if (ux_ab >= 0) return Vector<dim>::Zero();
-        const double mu_ab = h * ux_ab / (r2 + eta2);
-        const double Pi_ab = -alpha * 0.5 * (c_a + c_b) * mu_ab / (0.5 * (rho_a + rho_b));
-        return -m_b * Pi_ab * gradW_ab;
+        const double mu_ab = t.h * ux_ab / (t.r2 + t.eta2);
+        const double Pi_ab = -alpha * 0.5 * (t.c_a + t.c_b) * mu_ab / (0.5 * (t.rho_a + t.rho_b));
+        return -t.m_b * Pi_ab * t.G_ab;
     }
+
+    template <int dim>
+    Tensor<dim> stress(const Tensor<dim>&) const { return Tensor<dim>::Zero(); }
 };
 
 }  // namespace msph

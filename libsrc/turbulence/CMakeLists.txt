@@ -1,1 +1,1 @@
-msph_library(msphTurbulence SOURCES Turbulence.cpp LINK msphKernels OpenMP::OpenMP_CXX)
+msph_library(msphTurbulence SOURCES Passes2D.cpp Passes3D.cpp LINK msphKernels OpenMP::OpenMP_CXX)

@@ -28,7 +28,7 @@ void interactionPass(benchmark::State& state) {
     s.kernel = "cubicSpline";
     const Dictionary turbulence = Dictionary::parse("model artificial; artificialCoeffs { alpha 0.08; }", "bench");
     std::string error;
-    const auto* factory = loadLibrary("msphTurbulence", error) ? InteractionPass<dim>::table().find("cubicSpline/artificial") : nullptr;
+    const auto* factory = loadLibrary("msphTurbulence", error) ? InteractionPass<dim>::table().find("cubicSpline/artificial/none") : nullptr;
     if (!factory) {
         state.SkipWithError(("cannot load msphTurbulence: " + error).c_str());
         return;

@@ -61,27 +61,39 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "densityFilter", "xsph", "timeScheme", "CFL",
-                 "boundary", "domain"});
+    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "momentumGradient", "densityFilter", "xsph",
+                 "timeScheme", "CFL", "boundary", "domain"});
     s_.kernel = d.get<std::string>("kernel");
     const auto kernel = SmoothingKernel::New(d, dim);
     s_.support = kernel->support();
 
     const Dictionary& hd = d.subDictOrEmpty("smoothingLength");
-    hd.checkKeys({"hdx"});
+    hd.checkKeys({"hdx", "variable"});
     s_.h = hd.getPositiveOrDefault("hdx", 1.25) * s_.dx;
+    s_.variableH = hd.getOrDefault<bool>("variable", false);
     s_.eta2 = 0.01 * s_.h * s_.h;
     skin_ = 0.2 * s_.h;
 
-    if (d.found("kernelCorrection") && d.get<std::string>("kernelCorrection") != "none")
-        d.fatal(d.entry("kernelCorrection"),
-                "unknown kernel correction '" + d.get<std::string>("kernelCorrection") + "'\nValid kernel corrections are: none");
+    const std::string momentum = d.getOrDefault<std::string>("momentumGradient", "consistent");
+    if (momentum != "consistent" && momentum != "conservative")
+        d.fatal(d.entry("momentumGradient"),
+                "unknown momentum gradient '" + momentum + "'\nValid momentum gradients are: conservative consistent");
+    s_.conservativeMomentum = momentum == "conservative";
+
     if (d.found("densityFilter")) {
         const Dictionary& f = d.subDict("densityFilter");
-        f.checkKeys({"type"});
-        if (f.get<std::string>("type") != "none")
-            f.fatal(f.entry("type"), "unknown density filter '" + f.get<std::string>("type") +
-                                         "'\nValid density filters are: none");
+        const std::string type = f.get<std::string>("type");
+        if (type == "reinitialise") {
+            f.checkKeys({"type", "kernel", "interval"});
+            filterInterval_ = f.getOrDefault<long>("interval", 20);
+            if (filterInterval_ < 1)
+                f.fatal(f.entry("interval"), "must be at least 1 (steps), found " + f.entry("interval").valueText());
+            densityFilter_ = DensityFilter<dim>::New(s_, f);
+        } else if (type == "none") {
+            f.checkKeys({"type"});
+        } else {
+            f.fatal(f.entry("type"), "unknown density filter '" + type + "'\nValid density filters are: none reinitialise");
+        }
     }
     const Dictionary& x = d.subDictOrEmpty("xsph");
     x.checkKeys({"epsilon"});
@@ -109,13 +121,27 @@ void SphSolver<dim>::readFunctionObjects() {
 }
 
 template <int dim>
+double SphSolver<dim>::largestSmoothingLength() const {
+    if (!s_.variableH) return s_.h;
+    double rhoMin = s_.rho0;
+    for (std::size_t a = 0; a < P_.size(); ++a) rhoMin = std::min(rhoMin, P_.rho[a]);
+    return s_.smoothingLength(rhoMin);
+}
+
+template <int dim>
 void SphSolver<dim>::refreshCells(bool force) {
-    if (!force) {
+    // Rebuild when a particle may have moved a quarter of the skin since the
+    // last build: the step about to be taken moves particles far less than
+    // the other quarter (|u| dt <= CFL h |u|/c), so both stages and the
+    // density filter still find every neighbour.
+    const double h = largestSmoothingLength();
+    if (!force && h <= hBuild_) {
         double maxDisp2 = 0;
         for (std::size_t a = 0; a < P_.size(); ++a) maxDisp2 = std::max(maxDisp2, (P_.x[a] - xBuild_[a]).squaredNorm());
-        if (4 * maxDisp2 < skin_ * skin_) return;
+        if (16 * maxDisp2 < skin_ * skin_) return;
     }
-    cells_.build(P_.x, s_.support * s_.h + skin_);
+    hBuild_ = s_.variableH ? 1.02 * h : h;  // a margin for h growing between builds
+    cells_.build(P_.x, s_.support * hBuild_ + skin_);
     P_.permute(cells_.cellOrder());
     cells_.particlesWereSorted();
     xBuild_ = P_.x;
@@ -135,6 +161,7 @@ template <int dim>
 void SphSolver<dim>::computeRates(PassOutput<dim>& out) {
     updateEquationOfState();
     pass_->compute(PassInput<dim>{P_, p_, c_, cells_}, out);
+    fallbacks_ += out.fallbacks;
 }
 
 template <int dim>
@@ -238,6 +265,7 @@ void SphSolver<dim>::run() {
         advance(0.5 * dt);
         computeRates(rates);  // stage 2 at the mid-point
         advance(dt);
+        if (densityFilter_ && (state_.step + 1) % filterInterval_ == 0) fallbacks_ += densityFilter_->apply(P_, cells_);
 
         const double tOld = state_.time;
         state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
@@ -272,8 +300,12 @@ void SphSolver<dim>::run() {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
             const double rate = static_cast<double>(n) * static_cast<double>(state_.step - stepStart) / std::max(wall, 1e-9);
             const double eta = wall * (runTime_.endTime() - state_.time) / std::max(state_.time - tStart, 1e-300);
-            std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s\n",
+            std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s",
                         state_.time, dt, state_.step, rate, eta);
+            if (pass_->usesMomentMatrices() || densityFilter_)
+                std::printf("  Shepard fallbacks = %ld", fallbacks_);  // particle evaluations since the last line
+            std::printf("\n");
+            fallbacks_ = 0;
             std::fflush(stdout);
         }
     }

@@ -3,7 +3,8 @@
 // read case -> construct models -> each step: refresh the cell list when the
 // skin requires it -> stage 1 at state n (its rates give dt, Eq. 30) -> half
 // step -> stage 2 -> full step from state n (explicit midpoint, Eqs. 25-29)
-// -> health check -> function objects -> write at write times.
+// -> density filter every n steps -> health check -> function objects ->
+// write at write times.
 #pragma once
 
 #include "core/Dictionary.hpp"
@@ -41,6 +42,7 @@ private:
     void readSchemes(const Dictionary& schemes);
     void readFunctionObjects();
     void refreshCells(bool force);
+    double largestSmoothingLength() const;
     void updateEquationOfState();
     void computeRates(PassOutput<dim>& out);
     void advance(double fraction);
@@ -58,6 +60,10 @@ private:
 
     std::unique_ptr<InteractionPass<dim>> pass_;
     std::unique_ptr<BoundaryModel<dim>> boundary_;
+    std::unique_ptr<DensityFilter<dim>> densityFilter_;
+    long filterInterval_ = 0;
+    long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
+    double hBuild_ = 0;         // the largest h the cell list was built for
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;
 
     ParticleSet<dim> P_;

@@ -1,0 +1,1 @@
+msph_library(msphCorrections SOURCES DensityFilters.cpp LINK msphKernels OpenMP::OpenMP_CXX)

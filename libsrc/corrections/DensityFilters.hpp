@@ -1,0 +1,73 @@
+// mSPH: density re-initialisation of fluid particles (paper Eq. 31), every n
+// steps, after the end-of-step update and before the new pressure, as a pass
+// of its own on the new state. Boundary particles are never re-initialised.
+//
+//   shepard       rho_a = sum_b m_b W_ab / sum_b V_b W_ab            (mSPH-T)
+//   completeness  rho_a = sum_b m_b W^m_ab = (C_a e0) . sum_b m_b W_ab p_ab   (mSPH-T-K)
+//                 with A_a computed at this state; Shepard where A is ill-conditioned
+// (b all, self term included). The plain sum m_b W_ab would give 0.77 rho0
+// at a flat free surface.
+//
+//   system/msphSchemes:
+//     densityFilter { type reinitialise; kernel completeness; interval 20; }
+#pragma once
+
+#include "corrections/MomentMatrix.hpp"
+#include "particles/SphModels.hpp"
+#include "kernels/KernelAt.hpp"
+
+namespace msph {
+
+template <int dim, class Kernel, bool Completeness>
+class ReinitialiseDensity final : public DensityFilter<dim> {
+public:
+    explicit ReinitialiseDensity(const SphSettings<dim>& s) : s_(s) {}
+
+    long apply(ParticleSet<dim>& P, const CellList<dim>& cells) override {
+        const std::size_t n = P.size();
+        rho_.resize(n);
+        h_.resize(n);
+        for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
+        long fallbacks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+        for (std::size_t a = 0; a < n; ++a) {
+            rho_[a] = P.rho[a];
+            if (P.type[a] != fluid) continue;
+            const double invh_a = 1 / h_[a];
+            MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+            MomentVector<dim> r = MomentVector<dim>::Zero();
+            double sumVW = 0, sumMW = 0;
+            cells.forEachCandidate(a, [&](std::size_t b) {
+                const Vector<dim> x_ab = P.x[a] - P.x[b];
+                const KernelAt<Kernel, dim> k(s_.variableH ? 0.5 * (h_[a] + h_[b]) : s_.h);
+                const double r2 = x_ab.squaredNorm();
+                if (r2 >= k.support2) return;
+                const double W = k.W(std::sqrt(r2) * k.invh);
+                const double V_b = P.m[b] / P.rho[b];
+                if constexpr (Completeness) {
+                    const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
+                    A.noalias() += (V_b * W) * p * p.transpose();
+                    r += (P.m[b] * W) * p;
+                } else {
+                    sumVW += V_b * W;
+                    sumMW += P.m[b] * W;
+                }
+            });
+            if constexpr (Completeness) {
+                MomentMatrix<dim> C;
+                fallbacks += !invertMoments<dim>(A, C);
+                rho_[a] = C.col(0).dot(r);  // the fallback C gives r_0 / A_00: Shepard
+            } else {
+                rho_[a] = sumMW / sumVW;
+            }
+        }
+        P.rho.swap(rho_);
+        return fallbacks;
+    }
+
+private:
+    SphSettings<dim> s_;
+    std::vector<double> rho_, h_;
+};
+
+}  // namespace msph

@@ -1,0 +1,58 @@
+// mSPH: laminar viscosity + sub-particle-scale (SPS) turbulence: Smagorinsky
+// eddy viscosity with Yoshizawa's isotropic part (paper Eqs. 12-15, restored as
+// in Dalrymple & Rogers 2006, Coastal Eng. 53:141-147, Eqs. 8-10, and Gotoh,
+// Shibahara & Sakai 2001, whose SPS closure they follow; NUMERICS.md):
+//
+//   S_ij = (d_j u_i + d_i u_j)/2,  |S| = sqrt(2 S_ij S_ij)
+//   nu_t = (Cs Delta)^2 |S|
+//   T_ij = tau_ij/rho = 2 nu_t (S_ij - S_kk delta_ij/3) - (2/3) CI Delta^2 |S|^2 delta_ij
+//   du_a/dt += laminar term + sum_b m_b (T_a/rho_a + T_b/rho_b) . G_ab
+//
+// The paper's "-1/2" in S and its lost |S|^2 on the CI term are slips. The
+// velocity gradient comes from the raw velocity u in every method; T = 0 on
+// boundary particles. Delta is the initial particle spacing and CI = 0.00066
+// (Blin et al.), as the paper states; DualSPHysics uses CI = 0.0066 and
+// Delta = dx/sqrt(dim) instead.
+//
+//   constant/turbulenceProperties:
+//     model             laminarSPS;
+//     laminarSPSCoeffs  { nu 1e-6; Cs 0.12; CI 0.00066; }
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "turbulence/LaminarViscosity.hpp"
+
+namespace msph {
+
+struct LaminarSPS {
+    static constexpr const char* typeName = "laminarSPS";
+    static constexpr bool needsStress = true;
+    LaminarViscosity laminar{1e-6};
+    double Cs = 0.12, CI = 0.00066, Delta = 0;
+
+    LaminarSPS(const Dictionary& turbulence, double dx) : Delta(dx) {
+        const Dictionary& coeffs = turbulence.subDictOrEmpty("laminarSPSCoeffs");
+        coeffs.checkKeys({"nu", "Cs", "CI"});
+        laminar.nu0 = coeffs.getPositiveOrDefault("nu", 1e-6, true);
+        Cs = coeffs.getPositiveOrDefault("Cs", 0.12, true);
+        CI = coeffs.getPositiveOrDefault("CI", 0.00066, true);
+    }
+    LaminarSPS(double nu, double cs, double ci, double delta) : laminar(nu), Cs(cs), CI(ci), Delta(delta) {}
+
+    //- T = tau/rho from the velocity gradient gradU(i, j) = d u_i / d x_j.
+    template <int dim>
+    Tensor<dim> stress(const Tensor<dim>& gradU) const {
+        const Tensor<dim> S = 0.5 * (gradU + gradU.transpose());
+        const double S2 = 2 * S.squaredNorm();  // |S|^2
+        const double nu_t = Cs * Cs * Delta * Delta * std::sqrt(S2);
+        return 2 * nu_t * (S - (S.trace() / 3) * Tensor<dim>::Identity()) -
+               ((2.0 / 3.0) * CI * Delta * Delta * S2) * Tensor<dim>::Identity();
+    }
+
+    template <int dim>
+    Vector<dim> acceleration(const PairTerms<dim>& t) const {
+        return laminar.acceleration(t) + t.m_b * ((*t.T_a / t.rho_a + *t.T_b / t.rho_b) * t.G_ab);
+    }
+};
+
+}  // namespace msph

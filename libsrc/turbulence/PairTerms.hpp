@@ -1,0 +1,22 @@
+// mSPH: what a viscosity model sees of one pair (a, b) in the fused pass.
+#pragma once
+
+#include "particles/Vector.hpp"
+
+namespace msph {
+
+template <int dim>
+using Tensor = Eigen::Matrix<double, dim, dim>;
+
+template <int dim>
+struct PairTerms {
+    double m_b, rho_a, rho_b, c_a, c_b;
+    double r2;                  // |x_ab|^2
+    double h, eta2;
+    Vector<dim> x_ab, u_ab;     // u: the velocity the method uses (U in mSPH-T-K)
+    Vector<dim> G_ab;           // grad_a W_ab, or its corrected form
+    const Tensor<dim>* T_a;     // SPS stress / rho (only for models with stress)
+    const Tensor<dim>* T_b;
+};
+
+}  // namespace msph

@@ -1,0 +1,7 @@
+#include "turbulence/RegisterPasses.hpp"
+
+namespace {
+const struct Registration {
+    Registration() { msph::addPasses<2>(); }
+} registration;
+}  // namespace

@@ -1,0 +1,225 @@
+// mSPH: the right-hand side of one stage, for one compile-time combination of
+// dimension, kernel, viscosity model and kernel correction (on/off).
+//
+// Gather pass (only when the correction or the SPS stress needs it), for
+// fluid a over all b (NUMERICS.md, "Doing it fast"):
+//   A_a = sum V_b W p p^T,  N_a = sum V_b W p u_ba^T,  M_a = sum_(b fluid) (m_b/rho_ab) W p u_ba^T
+//   C_a = A_a^-1,  grad u_a = [C_a N_a]_{1..d}/h  (plain: sum V_b u_ba (x) grad_a W_ab)
+//   U_a = u_a + epsilon M_a^T C_a e0          (XSPH with W^m, Eq. 23)
+//   T_a = SPS stress from grad u_a (raw u)
+// Fused pass, for every a:
+//   continuity (Eq. 8)   d rho_a/dt = sum_b m_b u_ab . G_ab      a fluid and boundary, b all
+//   momentum   (Eq. 9)   du_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) G_ab      (consistent)
+//                             or -sum_b (V_a V_b/m_a)(P_a G_ab - P_b G_ba)           (conservative)
+//                        + viscosity + g                          a fluid, b all
+//   XSPH       (Eq. 24)  U_a = u_a + epsilon sum_(b fluid) (m_b/rho_ab) u_ba W_ab (uncorrected methods)
+//   time step  (Eq. 30)  sigma_a = max_b |h u_ab . x_ab / (r^2 + eta^2)|
+// G_ab is grad_a W^m_ab for fluid a with the correction, grad_a W_ab
+// otherwise; u is the smoothed U with the correction (mSPH-T-K), else u.
+// Each particle gathers over its own neighbours and writes only its own
+// values: the result is the same for any thread count.
+#pragma once
+
+#include "corrections/MomentMatrix.hpp"
+#include "kernels/KernelAt.hpp"
+#include "particles/SphModels.hpp"
+#include "turbulence/PairTerms.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace msph {
+
+template <int dim, class Kernel, class Viscosity, bool Corrected>
+class SphPass final : public InteractionPass<dim> {
+public:
+    SphPass(const SphSettings<dim>& s, const Dictionary& turbulence) : s_(s), viscosity_(turbulence, s.dx) {}
+
+    void compute(const PassInput<dim>& in, PassOutput<dim>& out) override {
+        const std::size_t n = in.particles.size();
+        h_.resize(n);
+        for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(in.particles.rho[a]);
+        if constexpr (Corrected) {
+            C_.resize(n);
+            corrected_.resize(n);
+            Uc_.resize(n);
+        }
+        if constexpr (Viscosity::needsStress) T_.resize(n);
+        if (s_.variableH) run<true>(in, out);
+        else run<false>(in, out);
+    }
+
+    bool usesMomentMatrices() const override { return Corrected; }
+
+private:
+    static constexpr bool needsGather = Corrected || Viscosity::needsStress;
+
+    template <bool VarH>
+    KernelAt<Kernel, dim> kernelFor(std::size_t a, std::size_t b, const KernelAt<Kernel, dim>& k0) const {
+        if constexpr (VarH) return KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b]));
+        else return k0;
+    }
+
+    template <bool VarH>
+    void run(const PassInput<dim>& in, PassOutput<dim>& out) {
+        if constexpr (needsGather) gather<VarH>(in, out);
+        fused<VarH>(in, out);
+    }
+
+    template <bool VarH>
+    void gather(const PassInput<dim>& in, PassOutput<dim>& out) {
+        const auto& P = in.particles;
+        const std::size_t n = P.size();
+        const KernelAt<Kernel, dim> k0(s_.h);
+        long fallbacks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+        for (std::size_t a = 0; a < n; ++a) {
+            if (P.type[a] != fluid) {
+                if constexpr (Viscosity::needsStress) T_[a].setZero();
+                if constexpr (Corrected) {
+                    corrected_[a] = 0;
+                    Uc_[a] = P.u[a];
+                }
+                continue;
+            }
+            const Vector<dim> x_a = P.x[a], u_a = P.u[a];
+            const double rho_a = P.rho[a], invh_a = 1 / h_[a];
+            MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+            Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
+            Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
+            Tensor<dim> gradU = Tensor<dim>::Zero();  // plain: sum V_b u_ba (x) grad_a W_ab
+
+            in.cells.forEachCandidate(a, [&](std::size_t b) {
+                const Vector<dim> x_ab = x_a - P.x[b];
+                const double r2 = x_ab.squaredNorm();
+                const auto k = kernelFor<VarH>(a, b, k0);
+                if (r2 >= k.support2) return;
+                const double r = std::sqrt(r2), q = r * k.invh;
+                const double V_b = P.m[b] / P.rho[b];
+                const Vector<dim> u_ba = P.u[b] - u_a;
+                if constexpr (Corrected) {
+                    const double W = k.W(q);
+                    const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
+                    A.noalias() += (V_b * W) * p * p.transpose();
+                    if constexpr (Viscosity::needsStress) N.noalias() += (V_b * W) * p * u_ba.transpose();
+                    if (P.type[b] == fluid) M.noalias() += (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p * u_ba.transpose();
+                }
+                if constexpr (Viscosity::needsStress) {
+                    if (b != a) gradU.noalias() += (V_b * k.dWdr(q) / r) * u_ba * x_ab.transpose();
+                }
+            });
+
+            if constexpr (Corrected) {
+                const bool ok = invertMoments<dim>(A, C_[a]);
+                corrected_[a] = ok;
+                fallbacks += !ok;
+                if constexpr (Viscosity::needsStress)
+                    if (ok) gradU = (C_[a] * N).template bottomRows<dim>().transpose() * invh_a;
+                Uc_[a] = u_a + s_.xsphEpsilon * (M.transpose() * C_[a].col(0));
+            }
+            if constexpr (Viscosity::needsStress) T_[a] = viscosity_.stress(gradU);
+        }
+        out.fallbacks = fallbacks;
+    }
+
+    //- G_ab for particle a (corrected or plain).
+    Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Vector<dim>& plain) const {
+        if constexpr (Corrected) {
+            if (corrected_[a]) {
+                const double invh = 1 / h_[a];
+                return (W * invh) * (C_[a] * momentVector<dim>(x_ab, invh)).template tail<dim>();
+            }
+        }
+        return plain;
+    }
+
+    template <bool VarH>
+    void fused(const PassInput<dim>& in, PassOutput<dim>& out) {
+        const auto& P = in.particles;
+        const std::size_t n = P.size();
+        const KernelAt<Kernel, dim> k0(s_.h);
+        const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
+        const bool conservative = s_.conservativeMomentum;
+        static const Tensor<dim> zero = Tensor<dim>::Zero();
+        double dtCFL = 1e300, maxForce = 0;
+
+#pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
+        for (std::size_t a = 0; a < n; ++a) {
+            const bool fluidA = P.type[a] == fluid;
+            const Vector<dim>& x_a = P.x[a];
+            const Vector<dim> u_a = velocity(P, a);
+            const double rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], V_a = P.m[a] / rho_a;
+            const double Prho_a = p_a / (rho_a * rho_a);
+            double drho = 0, sigma = 0;
+            Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
+
+            in.cells.forEachCandidate(a, [&](std::size_t b) {
+                // Fixed boundary particles only integrate continuity, and
+                // boundary-boundary pairs have u_ab = 0.
+                if (b == a || (!fluidA && P.type[b] != fluid)) return;
+                const Vector<dim> x_ab = x_a - P.x[b];
+                const double r2 = x_ab.squaredNorm();
+                const auto k = kernelFor<VarH>(a, b, k0);
+                if (r2 >= k.support2) return;
+                const double r = std::sqrt(r2), q = r * k.invh;
+                const double W = k.W(q);
+                const Vector<dim> plain = x_ab * (k.dWdr(q) / r);
+                const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain;
+                const Vector<dim> u_ab = u_a - velocity(P, b);
+                const double m_b = P.m[b], rho_b = P.rho[b];
+                const double eta2 = VarH ? 0.01 * k.h * k.h : eta2_0;
+                drho += m_b * u_ab.dot(G_ab);
+                sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) / (r2 + eta2)));
+                if (!fluidA) return;
+
+                if (conservative) {
+                    const Vector<dim> G_ba = P.type[b] == fluid ? gradient(b, -x_ab, W, -plain) : Vector<dim>(-plain);
+                    acc -= (V_a * m_b / rho_b / P.m[a]) * (p_a * G_ab - in.p[b] * G_ba);
+                } else {
+                    acc -= m_b * (Prho_a + in.p[b] / (rho_b * rho_b)) * G_ab;
+                }
+                const Tensor<dim>* T_b = &zero;
+                const Tensor<dim>* T_a = &zero;
+                if constexpr (Viscosity::needsStress) {
+                    T_a = &T_[a];
+                    T_b = &T_[b];
+                }
+                acc += viscosity_.acceleration(
+                    PairTerms<dim>{m_b, rho_a, rho_b, c_a, in.c[b], r2, k.h, eta2, x_ab, u_ab, G_ab, T_a, T_b});
+                if constexpr (!Corrected)
+                    if (P.type[b] == fluid) xsph -= (m_b / (0.5 * (rho_a + rho_b)) * W) * (P.u[a] - P.u[b]);
+            });
+
+            out.drhodt[a] = drho;
+            dtCFL = std::min(dtCFL, h_[a] / (c_a + sigma));
+            if (fluidA) {
+                acc += s_.g;
+                out.dudt[a] = acc;
+                if constexpr (Corrected) out.U[a] = Uc_[a];
+                else out.U[a] = P.u[a] + epsilon * xsph;
+                maxForce = std::max(maxForce, acc.norm());
+            } else {
+                out.dudt[a].setZero();
+                out.U[a] = P.u[a];
+            }
+        }
+        out.dtCFL = dtCFL;
+        out.maxForce = maxForce;
+    }
+
+    //- The velocity continuity and momentum use: U with the correction.
+    Vector<dim> velocity(const ParticleSet<dim>& P, std::size_t b) const {
+        if constexpr (Corrected) return Uc_[b];
+        else return P.u[b];
+    }
+
+    SphSettings<dim> s_;
+    Viscosity viscosity_;
+    std::vector<double> h_;
+    std::vector<MomentMatrix<dim>> C_;
+    std::vector<std::uint8_t> corrected_;
+    std::vector<Vector<dim>> Uc_;
+    std::vector<Tensor<dim>> T_;
+};
+
+}  // namespace msph
