@@ -274,8 +274,18 @@ std::vector<std::string> Dictionary::etcDirectories() {
 }
 
 void Dictionary::add(Entry e) {
-    for (Entry& old : entries_)
-        if (old.keyword == e.keyword) { old = std::move(e); return; }
+    for (Entry& old : entries_) {
+        if (old.keyword != e.keyword) continue;
+        if (old.isDict() && e.isDict()) {
+            // As OpenFOAM: a repeated dictionary merges into the first, its
+            // entries overriding (a private copy: the first may be shared).
+            old.dict = std::make_shared<Dictionary>(*old.dict);
+            for (const Entry& sub : e.dict->entries()) old.dict->add(sub);
+        } else {
+            old = std::move(e);
+        }
+        return;
+    }
     entries_.push_back(std::move(e));
 }
 

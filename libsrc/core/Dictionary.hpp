@@ -5,6 +5,7 @@
 // including file), `#includeEtc "file"` (searched in $MSPH_PROJECT_DIR/etc,
 // then the installation's etc/), `$name` substitution (searched outwards
 // through the enclosing dictionaries; `$name;` alone merges a dictionary).
+// A keyword given twice overrides the first; two dictionaries merge.
 // Every entry remembers its file and line, so a look-up error names both.
 #pragma once
 
@@ -91,7 +92,8 @@ public:
     //- A user error located at this dictionary's opening.
     [[noreturn]] void fatal(const std::string& key, const std::string& message) const;
 
-    void add(Entry e);  // replaces an entry of the same keyword
+    //- Replaces an entry of the same keyword; a dictionary merges into one.
+    void add(Entry e);
 
 private:
     friend class DictionaryParser;

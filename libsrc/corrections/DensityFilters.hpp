@@ -55,7 +55,7 @@ public:
             });
             if constexpr (Completeness) {
                 MomentMatrix<dim> C;
-                fallbacks += !invertMoments<dim>(A, C);
+                fallbacks += !invertMoments<dim>(A, C, s_.minReciprocalCondition);
                 rho_[a] = C.col(0).dot(r);  // the fallback C gives r_0 / A_00: Shepard
             } else {
                 rho_[a] = sumMW / sumVW;

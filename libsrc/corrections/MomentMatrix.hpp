@@ -35,16 +35,15 @@ inline MomentVector<dim> momentVector(const Vector<dim>& x_ab, double invh) {
     return p;
 }
 
-constexpr double minReciprocalCondition = 1e-3;
-
-//- C = A^-1, or the Shepard fallback; returns true when corrected.
+//- C = A^-1, or the Shepard fallback where the reciprocal condition number
+//  of A is below minRcond; returns true when corrected.
 template <int dim>
-inline bool invertMoments(const MomentMatrix<dim>& A, MomentMatrix<dim>& C) {
+inline bool invertMoments(const MomentMatrix<dim>& A, MomentMatrix<dim>& C, double minRcond) {
     Eigen::SelfAdjointEigenSolver<MomentMatrix<dim>> eig;
     if constexpr (dim == 2) eig.computeDirect(A, Eigen::EigenvaluesOnly);
     else eig.compute(A, Eigen::EigenvaluesOnly);
     const auto& lambda = eig.eigenvalues();  // ascending
-    if (eig.info() == Eigen::Success && lambda[dim] > 0 && lambda[0] >= minReciprocalCondition * lambda[dim]) {
+    if (eig.info() == Eigen::Success && lambda[dim] > 0 && lambda[0] >= minRcond * lambda[dim]) {
         C = A.ldlt().solve(MomentMatrix<dim>::Identity());
         return true;
     }

@@ -34,6 +34,7 @@ struct SphSettings {
     double support = 2;       // kernel support radius / h
     bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
     bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
+    double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
 
     //- h_a; the constant h unless variableH.
     double smoothingLength(double rho_a) const {

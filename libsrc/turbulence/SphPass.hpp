@@ -16,6 +16,7 @@
 //   time step  (Eq. 30)  sigma_a = max_b |h u_ab . x_ab / (r^2 + eta^2)|
 // G_ab is grad_a W^m_ab for fluid a with the correction, grad_a W_ab
 // otherwise; u is the smoothed U with the correction (mSPH-T-K), else u.
+// Every sum includes the self term b = a (NUMERICS.md).
 // Each particle gathers over its own neighbours and writes only its own
 // values: the result is the same for any thread count.
 #pragma once
@@ -110,7 +111,7 @@ private:
             });
 
             if constexpr (Corrected) {
-                const bool ok = invertMoments<dim>(A, C_[a]);
+                const bool ok = invertMoments<dim>(A, C_[a], s_.minReciprocalCondition);
                 corrected_[a] = ok;
                 fallbacks += !ok;
                 if constexpr (Viscosity::needsStress)
@@ -155,15 +156,18 @@ private:
 
             in.cells.forEachCandidate(a, [&](std::size_t b) {
                 // Fixed boundary particles only integrate continuity, and
-                // boundary-boundary pairs have u_ab = 0.
-                if (b == a || (!fluidA && P.type[b] != fluid)) return;
+                // boundary-boundary pairs have u_ab = 0. The self term b = a
+                // vanishes with the plain gradient but not with the corrected
+                // one (G_aa != 0 where the neighbourhood is lopsided): without
+                // it a linear pressure field is not differentiated exactly.
+                if ((b == a && !(Corrected && fluidA)) || (!fluidA && P.type[b] != fluid)) return;
                 const Vector<dim> x_ab = x_a - P.x[b];
                 const double r2 = x_ab.squaredNorm();
                 const auto k = kernelFor<VarH>(a, b, k0);
                 if (r2 >= k.support2) return;
                 const double r = std::sqrt(r2), q = r * k.invh;
                 const double W = k.W(q);
-                const Vector<dim> plain = x_ab * (k.dWdr(q) / r);
+                const Vector<dim> plain = r2 > 0 ? Vector<dim>(x_ab * (k.dWdr(q) / r)) : Vector<dim>::Zero();
                 const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain;
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];

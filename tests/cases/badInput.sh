@@ -41,7 +41,7 @@ expectError "missing ;" "system/msphSchemes:9: kernel: missing ';' at the end of
 
 fresh
 sed -i 's/^CFL /CFLnumber /' system/msphSchemes
-expectError "unknown keyword" "system/msphSchemes:15: CFLnumber: unknown keyword 'CFLnumber'" "Valid keywords are:" msphFoam
+expectError "unknown keyword" "system/msphSchemes:16: CFLnumber: unknown keyword 'CFLnumber'" "Valid keywords are:" msphFoam
 
 fresh
 sed -i 's/^kernel            cubicSpline;/kernel            cubicSplin;/' system/msphSchemes
@@ -54,37 +54,64 @@ expectError "unknown viscosity model" "constant/turbulenceProperties:9: model: u
     "Valid viscosity models are: artificial" msphFoam
 
 fresh
-sed -i 's/type        surgeFront;/type        surgeFrontier;/' system/probesDict
-expectError "unknown function object" "system/probesDict:12: type: unknown function object 'surgeFrontier'" \
+echo "front { type surgeFrontier; }" >> system/probesDict
+expectError "unknown function object" "system/probesDict:13: type: unknown function object 'surgeFrontier'" \
     "Valid function objects are: surgeFront" msphFoam
 
 fresh
-sed -i 's/layout  lattice;/layout  zigzag;/' system/blockParticlesDict
-expectError "unknown wall layout" "system/blockParticlesDict:28: layout: unknown layout 'zigzag'" \
+echo "walls { tank { layout zigzag; } }" >> system/blockParticlesDict  # merges into the shared walls
+expectError "unknown wall layout" "system/blockParticlesDict:13: layout: unknown layout 'zigzag'" \
     "Valid layouts are: lattice staggered" blockParticles
 
 expectError "missing case directory" "-case: case directory '$scratch/nowhere' does not exist" "" \
     msphFoam -case "$scratch/nowhere"
 
 fresh
-sed -i 's/^libs            (msphKernels/libs            (msphKernelz/' system/controlDict
-expectError "missing library" "system/controlDict:12: libs: cannot load library 'msphKernelz'" "not found in:" msphFoam
+echo "libs (msphKernelz msphTurbulence);" >> system/controlDict
+expectError "missing library" "system/controlDict:13: libs: cannot load library 'msphKernelz'" "not found in:" msphFoam
 
 fresh
-sed -i 's/^dx          0.0047625;/dx          -0.0047625;/' system/blockParticlesDict
-expectError "negative dx" "system/blockParticlesDict:11: dx: must be positive, found -0.0047625" "" blockParticles
+echo "dx -0.0047625;" >> system/blockParticlesDict
+expectError "negative dx" "system/blockParticlesDict:13: dx: must be positive, found -0.0047625" "" blockParticles
 
 fresh
-sed -i 's/c0      24;/c0      -24;/' constant/physicalProperties
-expectError "negative c0" "constant/physicalProperties:15: c0: must be positive, found -24" "" msphFoam
+echo "equationOfState { c0 -24; }" >> constant/physicalProperties
+expectError "negative c0" "constant/physicalProperties:13: c0: must be positive, found -24" "" msphFoam
 
 fresh
-sed -i 's/max     (0.4572 0.2286);/max     (0.4572 0.2286 0.1);/' system/blockParticlesDict
-expectError "3D vector in a 2D case" "system/blockParticlesDict:26: max: expected a vector of 2 numbers" "" blockParticles
+echo "fluid { column { max (0.05715 0.1143 0.1); } }" >> system/blockParticlesDict
+expectError "3D vector in a 2D case" "system/blockParticlesDict:13: max: expected a vector of 2 numbers" "" blockParticles
 
 fresh
 printf 'FoamFile { version 2.0; format ascii; class scalarField; object rho; }\n288\n(\n1000\n1000\n)\n' > 0/particles/rho
 expectError "truncated particle file" "0/particles/rho: expected 288 values, found only 2" "" msphFoam
+
+fresh
+sed -i 's/^kernelCorrection  none;/kernelCorrection  completness;/' system/msphSchemes
+expectError "unknown kernel correction" "system/msphSchemes:11: kernelCorrection: unknown kernel correction 'completness'" \
+    "Valid kernel corrections are: completeness none" msphFoam
+
+fresh
+sed -i 's/^densityFilter     { type none; }/densityFilter     { type reinitialise; kernel shepard; interval 0; }/' system/msphSchemes
+expectError "filter interval 0" "system/msphSchemes:13: interval: must be at least 1 (steps), found 0" "" msphFoam
+
+fresh
+sed -i 's/^densityFilter     { type none; }/densityFilter     { type reinitialise; kernel moving; }/' system/msphSchemes
+expectError "unknown filter kernel" "system/msphSchemes:13: kernel: unknown density-filter kernel 'moving'" \
+    "Valid density-filter kernels are: completeness shepard" msphFoam
+
+fresh
+printf "model laminarSPS;\nlaminarSPSCoeffs { Cs -0.12; }\n" >> constant/turbulenceProperties
+expectError "negative coefficient" "constant/turbulenceProperties:12: Cs: must be zero or positive, found -0.12" "" msphFoam
+
+fresh
+echo "artificialCoeffs { alpha -0.08; }" >> constant/turbulenceProperties
+expectError "negative alpha" "constant/turbulenceProperties:11: alpha: must be zero or positive, found -0.08" "" msphFoam
+
+fresh
+echo "momentumGradient conservativ;" >> system/msphSchemes
+expectError "unknown momentum gradient" "system/msphSchemes:18: momentumGradient: unknown momentum gradient 'conservativ'" \
+    "Valid momentum gradients are: conservative consistent" msphFoam
 
 fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .

@@ -61,8 +61,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "momentumGradient", "densityFilter", "xsph",
-                 "timeScheme", "CFL", "boundary", "domain"});
+    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient",
+                 "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain"});
     s_.kernel = d.get<std::string>("kernel");
     const auto kernel = SmoothingKernel::New(d, dim);
     s_.support = kernel->support();
@@ -73,6 +73,12 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
     s_.variableH = hd.getOrDefault<bool>("variable", false);
     s_.eta2 = 0.01 * s_.h * s_.h;
     skin_ = 0.2 * s_.h;
+
+    const Dictionary& cc = d.subDictOrEmpty("completenessCoeffs");
+    cc.checkKeys({"minReciprocalCondition"});
+    s_.minReciprocalCondition = cc.getPositiveOrDefault("minReciprocalCondition", 1e-3);
+    if (s_.minReciprocalCondition >= 1)
+        cc.fatal(cc.entry("minReciprocalCondition"), "must lie in (0, 1): it bounds lambda_min/lambda_max of the moment matrix");
 
     const std::string momentum = d.getOrDefault<std::string>("momentumGradient", "consistent");
     if (momentum != "consistent" && momentum != "conservative")
@@ -90,7 +96,7 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
                 f.fatal(f.entry("interval"), "must be at least 1 (steps), found " + f.entry("interval").valueText());
             densityFilter_ = DensityFilter<dim>::New(s_, f);
         } else if (type == "none") {
-            f.checkKeys({"type"});
+            f.checkKeys({"type", "kernel", "interval"});  // kept, unused, so a method switch is one word
         } else {
             f.fatal(f.entry("type"), "unknown density filter '" + type + "'\nValid density filters are: none reinitialise");
         }

@@ -3,10 +3,11 @@
 
 Reads postProcessing/front/<startTime>/front.dat (time [s], front [m]) of
 one or more cases, plots Z = x/a against T = t sqrt(2g/a) over the experiment
-(validation/front_n2.dat) and prints the paper's statistics (Eqs. 32-33)
-over the experimental points, T = 0 skipped:
+(etc/validation/martinMoyce1952/front_n2.dat) and prints the paper's
+statistics (Eqs. 32-33) over the experimental points, T = 0 skipped:
     M = sqrt(sum Z_sim^2 / sum Z_exp^2),  N = sqrt(sum (Z_sim - Z_exp)^2 / sum Z_exp^2)
-Usage: plotFront.py [--no-plot] [--shift dT] [--out front.png] [CASE ...]
+Usage: damBreakFront.py [--no-plot] [--shift dT] [--out FILE.png] [CASE ...]
+(default: the current directory, the plot in CASE/front.png)
 """
 import argparse
 import glob
@@ -42,18 +43,27 @@ def statistics(T, Z, Texp, Zexp, shift=0.0):
     return M, N
 
 
+EXPERIMENT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "martinMoyce1952",
+                          "front_n2.dat")
+
+
+def read_experiment(path=EXPERIMENT):
+    exp = np.loadtxt(path, comments="#")
+    return exp[:, 0], exp[:, 1]
+
+
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("cases", nargs="*", default=[here])
+    p.add_argument("cases", nargs="*", default=["."])
     p.add_argument("--no-plot", action="store_true")
     p.add_argument("--shift", type=float, default=None, help="also report N_shift with this dT")
-    p.add_argument("--out", default=os.path.join(here, "front.png"))
-    p.add_argument("--experiment", default=os.path.join(here, "validation", "front_n2.dat"))
+    p.add_argument("--out", default=None, help="plot file (default: CASE/front.png)")
+    p.add_argument("--experiment", default=EXPERIMENT)
     args = p.parse_args()
+    if args.out is None:
+        args.out = os.path.join(args.cases[0], "front.png")
 
-    exp = np.loadtxt(args.experiment, comments="#")
-    Texp, Zexp = exp[:, 0], exp[:, 1]
+    Texp, Zexp = read_experiment(args.experiment)
     curves = []
     for case in args.cases:
         T, Z = read_front(case)

@@ -1,0 +1,29 @@
+#!/bin/bash
+# The finding behind the mSPH-T-K tutorial's momentumGradient and fallback
+# threshold: with the completeness-corrected gradient, the paper's consistent
+# pressure force (Eq. 21), and Bonet & Lok's conservative one with the
+# fallback threshold 1e-3 of NUMERICS.md, blow up in the 2D dam break at
+# dx = a/12. The solver must then stop with its diagnosis and the last good
+# state written. If one of these starts to pass, the tutorial's settings and
+# the README must be revisited.
+. "$(dirname "$0")/caseFunctions.sh"
+scratchCase damBreak2D/mSPH-T-K
+blockParticles > log.blockParticles || fail "blockParticles"
+pristine="$scratch/pristine"
+cp -r . "$pristine"
+
+expectBlowUp() {
+    what=$1
+    rm -rf "$scratch/case" && cp -r "$pristine" "$scratch/case" && cd "$scratch/case" || exit 1
+    shift
+    for line in "$@"; do echo "$line" >> system/msphSchemes; done
+    if timeout 300 msphFoam > log.msphFoam 2>&1; then fail "$what: ran to the end: revisit the tutorial's settings"; fi
+    grep -q "more than 30% from rho0\|left the domain\|non-finite\|collapsed" log.msphFoam ||
+        fail "$what: stopped without the expected diagnosis: $(tail -n 3 log.msphFoam)"
+    last=$(sed -n 's/.*The last good state was written to \(.*\)$/\1/p' log.msphFoam)
+    [ -n "$last" ] && [ -f "$last/particles/rho" ] || fail "$what: no last good state written"
+    echo "ok: $what blows up: $(grep -m1 'error:' log.msphFoam | cut -c1-140)"
+}
+
+expectBlowUp "consistent form, threshold 0.1" "momentumGradient consistent;"
+expectBlowUp "conservative form, threshold 1e-3" "completenessCoeffs { minReciprocalCondition 1e-3; }"

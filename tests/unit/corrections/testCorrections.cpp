@@ -1,0 +1,174 @@
+// The completeness correction (Eqs. 16, 18, 19 as NUMERICS.md corrects them),
+// the density filters (Eq. 31) and the SPS closure (Eqs. 12-13), each
+// through the compiled passes the solver runs.
+#include "PassFixture.hpp"
+#include "turbulence/LaminarSPS.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace msph;
+using msph::test::Patch;
+
+namespace {
+
+// Continuity with a linear velocity u = B x on a uniform-density patch:
+// with the correction, d rho/dt = -rho0 tr(B) at every particle (the
+// smoothed U equals u for a linear field), deep inside, at faces, at corners.
+template <int dim>
+void linearVelocityIsExact(int n, double jitter) {
+    Patch<dim> patch(n, jitter);
+    Eigen::Matrix<double, dim, dim> B;
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < dim; ++i)
+        for (int j = 0; j < dim; ++j) B(i, j) = u(gen);
+    const Vector<dim> u0 = Vector<dim>::Constant(0.3);
+    for (std::size_t a = 0; a < patch.P.size(); ++a) patch.P.u[a] = u0 + B * patch.P.x[a];
+    auto pass = patch.pass("laminarSPS", "completeness");
+    const auto out = patch.run(*pass);
+    EXPECT_EQ(out.fallbacks, 0);
+    int checked[4] = {0, 0, 0, 0};
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        const double expected = -patch.s.rho0 * B.trace();
+        EXPECT_NEAR(patch.drho[a], expected, 1e-10 * std::abs(patch.s.rho0 * B.norm())) << "particle " << a;
+        EXPECT_LT((patch.U[a] - patch.P.u[a]).norm(), 1e-10 * B.norm()) << "W^m reproduces a linear u: U = u";
+        ++checked[std::min(patch.facesNear(a, n), 3)];
+    }
+    EXPECT_GT(checked[0], 0);
+    EXPECT_GT(checked[1], 0);
+    EXPECT_GT(checked[2], 0) << "edges/corners";
+}
+
+// Momentum with a linear pressure p = p0 + k . x, u = 0, g = 0, uniform rho:
+// the corrected gradient gives du/dt = -k/rho0 exactly at every particle
+// (consistent form); the plain one only deep inside.
+template <int dim>
+void linearPressureGradientIsExact(int n, double jitter) {
+    Patch<dim> patch(n, jitter);
+    Vector<dim> k;
+    for (int d = 0; d < dim; ++d) k[d] = 1000.0 * (d + 1);
+    for (std::size_t a = 0; a < patch.P.size(); ++a) patch.p[a] = 500 + k.dot(patch.P.x[a]);
+    auto corrected = patch.pass("laminarSPS", "completeness");
+    patch.run(*corrected);
+    for (std::size_t a = 0; a < patch.P.size(); ++a)
+        EXPECT_LT((patch.dudt[a] + k / patch.s.rho0).norm(), 1e-9 * k.norm() / patch.s.rho0) << "particle " << a;
+
+    if (jitter == 0) {  // plain SPH is exact for a linear field only inside a regular lattice
+        auto plain = patch.pass("laminarSPS", "none");
+        patch.run(*plain);
+        double worstInside = 0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a)
+            if (patch.deepInside(a, n, 3))
+                worstInside = std::max(worstInside, (patch.dudt[a] + k / patch.s.rho0).norm() / (k.norm() / patch.s.rho0));
+        EXPECT_LT(worstInside, 0.03) << "plain gradient on a lattice, interior";
+    }
+}
+
+}  // namespace
+
+TEST(CompletenessCorrection, LinearVelocityExact2D) { linearVelocityIsExact<2>(12, 0.2); }
+TEST(CompletenessCorrection, LinearVelocityExact3D) { linearVelocityIsExact<3>(8, 0.2); }
+TEST(CompletenessCorrection, LinearPressureGradientExact2D) {
+    linearPressureGradientIsExact<2>(12, 0.0);
+    linearPressureGradientIsExact<2>(12, 0.2);
+}
+TEST(CompletenessCorrection, LinearPressureGradientExact3D) {
+    linearPressureGradientIsExact<3>(8, 0.0);
+    linearPressureGradientIsExact<3>(8, 0.2);
+}
+
+TEST(CompletenessCorrection, IsolatedParticleFallsBackToShepard) {
+    Patch<2> patch(6, 0.1);
+    patch.P.add(Vector<2>(0.5, 0.5), Vector<2>(1, 0), 1000, 0.1, fluid);  // alone, far away
+    patch.P.add(Vector<2>(0.5 + 0.01, 0.5), Vector<2>(0, 0), 1000, 0.1, fluid);  // and a partner: A is singular
+    patch.cells.build(patch.P.x, 0.05);
+    patch.P.permute(patch.cells.cellOrder());
+    patch.cells.particlesWereSorted();
+    const std::size_t N = patch.P.size();
+    patch.p.assign(N, 0);
+    patch.c.assign(N, 20);
+    patch.drho.assign(N, 0);
+    patch.dudt.assign(N, Vector<2>::Zero());
+    patch.U.assign(N, Vector<2>::Zero());
+    auto pass = patch.pass("laminarSPS", "completeness");
+    const auto out = patch.run(*pass);
+    EXPECT_EQ(out.fallbacks, 2);
+    for (std::size_t a = 0; a < N; ++a) EXPECT_TRUE(patch.dudt[a].allFinite() && std::isfinite(patch.drho[a]));
+}
+
+TEST(DensityFilter, ShepardSumsToOneAndCompletenessReproducesLinearDensity) {
+    std::string error;
+    ASSERT_TRUE(loadLibrary("msphCorrections", error)) << error;
+    for (int variant = 0; variant < 2; ++variant) {
+        Patch<2> patch(12, 0.2);
+        // rho linear in x, each particle's mass its density times its volume
+        const double V = patch.s.dx * patch.s.dx;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            patch.P.rho[a] = variant ? 1000 * (1 + 0.5 * patch.P.x[a][0] - 0.3 * patch.P.x[a][1]) : 1000;
+            patch.P.m[a] = patch.P.rho[a] * V * (1 + 0.1 * std::sin(7.0 * a));  // volumes vary
+        }
+        const ParticleSet<2> before = patch.P;
+        auto filter = DensityFilter<2>::table().find(std::string("cubicSpline/") + (variant ? "completeness" : "shepard"));
+        ASSERT_NE(filter, nullptr);
+        EXPECT_EQ((*filter)(patch.s)->apply(patch.P, patch.cells), 0);
+        for (std::size_t a = 0; a < patch.P.size(); ++a)
+            EXPECT_NEAR(patch.P.rho[a], before.rho[a], 1e-10 * before.rho[a]) << (variant ? "completeness" : "shepard");
+    }
+}
+
+TEST(DensityFilter, ShepardWeightsSumToOneEverywhere) {
+    // rho_a = sum m_b W / sum V_b W is a Shepard average: a uniform density is
+    // returned unchanged at every particle, surface and corner ones included,
+    // where the plain sum m_b W would fall to about 0.77 rho0 at a face.
+    std::string error;
+    ASSERT_TRUE(loadLibrary("msphCorrections", error)) << error;
+    Patch<3> patch(7, 0.15);
+    auto filter = (*DensityFilter<3>::table().find("cubicSpline/shepard"))(patch.s);
+    filter->apply(patch.P, patch.cells);
+    for (std::size_t a = 0; a < patch.P.size(); ++a) EXPECT_NEAR(patch.P.rho[a], 1000.0, 1e-9);
+}
+
+TEST(SPS, ClosedForms) {
+    const double Cs = 0.12, CI = 0.00066, Delta = 0.01, g = 3.0;
+    const LaminarSPS sps(1e-6, Cs, CI, Delta);
+    // uniform flow and rigid rotation: no strain, no stress
+    EXPECT_EQ(sps.stress<2>(Tensor<2>::Zero()).norm(), 0.0);
+    Tensor<3> rotation;
+    rotation << 0, -2, 1, 2, 0, -0.5, -1, 0.5, 0;
+    EXPECT_LT(sps.stress<3>(rotation).norm(), 1e-18);
+    // simple shear u = (g y, 0): |S| = g, T_xy = (Cs Delta)^2 g^2, T_xx = T_yy = -(2/3) CI Delta^2 g^2
+    Tensor<2> shear;
+    shear << 0, g, 0, 0;  // d u_x / d y
+    const Tensor<2> T = sps.stress<2>(shear);
+    EXPECT_NEAR(T(0, 1), Cs * Cs * Delta * Delta * g * g, 1e-15);
+    EXPECT_NEAR(T(1, 0), T(0, 1), 1e-18);
+    EXPECT_NEAR(T(0, 0), -(2.0 / 3.0) * CI * Delta * Delta * g * g, 1e-15);
+    EXPECT_NEAR(T(1, 1), T(0, 0), 1e-18);
+}
+
+TEST(SPS, NoStressForUniformFlowOrRigidRotation) {
+    // laminarSPS and laminar give the same accelerations exactly when the SPS
+    // stress vanishes: uniform flow, and rigid rotation with the corrected
+    // gradient (everywhere) or the plain one (deep inside a lattice).
+    for (const std::string correction : {"completeness", "none"}) {
+        Patch<2> patch(20, 0.0);
+        const double omega = 2.0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            const Vector<2> r = patch.P.x[a] - Vector<2>(0.1, 0.1);
+            patch.P.u[a] = Vector<2>(-omega * r[1], omega * r[0]);
+        }
+        auto sps = patch.pass("laminarSPS", correction);
+        patch.run(*sps);
+        const auto withSPS = patch.dudt;
+        auto laminar = patch.pass("laminar", correction);
+        patch.run(*laminar);
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            // plain: a and all its neighbours must have full, symmetric neighbourhoods
+            if (correction == "none" && !patch.deepInside(a, 20, 6)) continue;
+            EXPECT_LT((withSPS[a] - patch.dudt[a]).norm(), 1e-9 * omega * omega * 0.1) << correction << " particle " << a;
+        }
+        for (auto& u : patch.P.u) u = Vector<2>(0.5, -0.2);  // uniform flow
+        patch.run(*sps);
+        for (std::size_t a = 0; a < patch.P.size(); ++a) EXPECT_LT(patch.dudt[a].norm(), 1e-9) << correction;
+    }
+}
