@@ -1,0 +1,90 @@
+// Momentum conservation of the pressure forces (Bonet & Lok 1999), and the
+// variable smoothing length option, through the compiled passes.
+#include "PassFixture.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace msph;
+using msph::test::Patch;
+
+namespace {
+
+struct Totals {
+    double force, torque, scale;  // |sum m F|, |sum m x x F|, sum m |F| (for relative measures)
+};
+
+// A randomly perturbed patch, no gravity, no walls, at rest (so only the
+// pressure forces act), with random pressures and densities.
+Totals pressureForceTotals(const std::string& model, const std::string& correction, bool conservative) {
+    Patch<2> patch(14, 0.25, 11);
+    patch.s.conservativeMomentum = conservative;
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        patch.P.rho[a] = 1000 * (1 + 0.01 * u(gen));
+        patch.p[a] = 2000 * (1 + u(gen));
+    }
+    auto pass = patch.pass(model, correction);
+    patch.run(*pass);
+    Vector<2> F = Vector<2>::Zero();
+    double torque = 0, scale = 0;
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        const Vector<2> f = patch.P.m[a] * patch.dudt[a];
+        F += f;
+        torque += patch.P.x[a][0] * f[1] - patch.P.x[a][1] * f[0];
+        scale += f.norm();
+    }
+    return {F.norm(), std::abs(torque), scale};
+}
+
+}  // namespace
+
+TEST(MomentumConservation, StandardSPHPressureForces) {
+    const Totals t = pressureForceTotals("artificial", "none", false);
+    EXPECT_LT(t.force, 1e-12 * t.scale);
+    EXPECT_LT(t.torque, 1e-12 * t.scale * 0.14);  // 0.14 m: the patch size
+}
+
+TEST(MomentumConservation, CorrectedConservativeFormIsExact) {
+    const Totals t = pressureForceTotals("laminarSPS", "completeness", true);
+    EXPECT_LT(t.force, 1e-12 * t.scale);
+    EXPECT_LT(t.torque, 1e-12 * t.scale * 0.14);
+}
+
+TEST(MomentumConservation, CorrectedConsistentFormDrifts) {
+    // NUMERICS.md: about 5% net force and 2% torque on such a patch.
+    const Totals t = pressureForceTotals("laminarSPS", "completeness", false);
+    std::printf("consistent form: net force %.3g%%, torque %.3g%% of sum m|F| (x 0.14 m)\n", 100 * t.force / t.scale,
+                100 * t.torque / (t.scale * 0.14));
+    EXPECT_GT(t.force, 1e-3 * t.scale) << "the paper's form is not conservative";
+}
+
+TEST(VariableSmoothingLength, MatchesConstantHAtTheSameDensity) {
+    // Every particle at 0.9 rho0: h_a = h0 (1/0.9)^(1/2) for all, so the
+    // variable-h pass must equal a constant-h pass at that h, with every
+    // neighbour found in cells sized for h0.
+    for (const std::string correction : {"none", "completeness"}) {
+        Patch<2> variable(12, 0.2, 3), fixed(12, 0.2, 3);
+        const double h1 = variable.s.h * std::sqrt(1 / 0.9);
+        variable.s.variableH = true;
+        fixed.s.h = h1;
+        fixed.s.eta2 = 0.01 * h1 * h1;
+        for (Patch<2>* patch : {&variable, &fixed}) {
+            for (std::size_t a = 0; a < patch->P.size(); ++a) {
+                patch->P.rho[a] = 900;
+                patch->P.u[a] = Vector<2>(std::sin(31.0 * a), std::cos(17.0 * a));
+                patch->p[a] = 100.0 * std::sin(7.0 * a);
+            }
+            patch->cells.build(patch->P.x, 2 * h1 + 0.2 * variable.s.h);
+        }
+        auto pv = variable.pass("laminarSPS", correction);
+        auto pf = fixed.pass("laminarSPS", correction);
+        const auto ov = variable.run(*pv);
+        const auto of = fixed.run(*pf);
+        for (std::size_t a = 0; a < variable.P.size(); ++a) {
+            EXPECT_NEAR(variable.drho[a], fixed.drho[a], 1e-9 * (1 + std::abs(fixed.drho[a]))) << correction;
+            EXPECT_LT((variable.dudt[a] - fixed.dudt[a]).norm(), 1e-9 * (1 + fixed.dudt[a].norm())) << correction;
+        }
+        EXPECT_NEAR(ov.dtCFL, of.dtCFL, 1e-12);
+    }
+}
