@@ -24,19 +24,21 @@ def read_front(case):
     files = sorted(glob.glob(os.path.join(case, "postProcessing", "front", "*", "front.dat")),
                    key=lambda f: float(os.path.basename(os.path.dirname(f))))
     if not files:
-        sys.exit(f"plotFront: no postProcessing/front/*/front.dat in {case}")
+        sys.exit(f"damBreakFront: no postProcessing/front/*/front.dat in {case}")
     data = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in files])
     t, x = data[:, 0], data[:, 1]
     return t * np.sqrt(2 * G / A), x / A
 
 
 def statistics(T, Z, Texp, Zexp, shift=0.0):
-    """M and N at the experimental times (T = 0 skipped); `shift` delays the
-    experiment's clock by dT (its release lag), 0 for the raw comparison."""
+    """M and N at the experimental times (T = 0 skipped). `shift` is the
+    experiment's release lag dT: its front at T is compared with the
+    simulation's at T - dT (as Lethe shifts simulated times by +0.175); 0 for
+    the raw comparison the paper makes."""
     keep = Texp > 0
-    Te, Ze = Texp[keep] + shift, Zexp[keep]
+    Te, Ze = Texp[keep] - shift, Zexp[keep]
     if Te.max() > T.max():
-        sys.exit(f"plotFront: the run ends at T = {T.max():.2f}, before the last measurement T = {Te.max():.2f}")
+        sys.exit(f"damBreakFront: the run ends at T = {T.max():.2f}, before the last measurement T = {Te.max():.2f}")
     Zs = np.interp(Te, T, Z)
     M = np.sqrt(np.sum(Zs**2) / np.sum(Ze**2))
     N = np.sqrt(np.sum((Zs - Ze)**2) / np.sum(Ze**2))

@@ -1,5 +1,5 @@
-// Time per particle of one fused interaction pass (continuity, momentum,
-// artificial viscosity, XSPH) on a perturbed still-water block with walls,
+// Time per particle of one right-hand side (gather pass where needed, then the
+// fused pass: continuity, momentum, viscosity, XSPH) on a perturbed still-water block with walls,
 // 2D and 3D, cubic spline, h = 1.25 dx. A right-hand side of the
 // predictor-corrector is one such pass; a step is two.
 #include "particles/ParticleGenerators.hpp"
@@ -16,7 +16,7 @@ using namespace msph;
 namespace {
 
 template <int dim>
-void interactionPass(benchmark::State& state) {
+void interactionPass(benchmark::State& state, const std::string& model, const std::string& correction) {
     const int n = static_cast<int>(state.range(0));  // fluid particles along each axis
     const double dx = 0.01;
     SphSettings<dim> s;
@@ -26,9 +26,11 @@ void interactionPass(benchmark::State& state) {
     s.eos = TaitEquation(1000, 20);
     s.g[dim - 1] = -9.81;
     s.kernel = "cubicSpline";
-    const Dictionary turbulence = Dictionary::parse("model artificial; artificialCoeffs { alpha 0.08; }", "bench");
+    s.conservativeMomentum = correction == "completeness";
+    s.minReciprocalCondition = 0.1;
+    const Dictionary turbulence = Dictionary::parse("model " + model + ";", "bench");
     std::string error;
-    const auto* factory = loadLibrary("msphTurbulence", error) ? InteractionPass<dim>::table().find("cubicSpline/artificial/none") : nullptr;
+    const auto* factory = loadLibrary("msphTurbulence", error) ? InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction) : nullptr;
     if (!factory) {
         state.SkipWithError(("cannot load msphTurbulence: " + error).c_str());
         return;
@@ -69,6 +71,18 @@ void interactionPass(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(interactionPass<2>)->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK(interactionPass<3>)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+void pass2D(benchmark::State& state, const char* model, const char* correction) {
+    interactionPass<2>(state, model, correction);
+}
+void pass3D(benchmark::State& state, const char* model, const char* correction) {
+    interactionPass<3>(state, model, correction);
+}
+
+// SPH: artificial viscosity; SPH-T: laminar + SPS; mSPH-T-K: laminar + SPS with the
+// completeness correction (the gather pass and the fused pass), conservative form.
+BENCHMARK_CAPTURE(pass2D, SPH, "artificial", "none")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(pass2D, SPH_T, "laminarSPS", "none")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(pass2D, mSPH_T_K, "laminarSPS", "completeness")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(pass3D, SPH, "artificial", "none")->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(pass3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

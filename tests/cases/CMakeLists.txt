@@ -18,3 +18,9 @@ foreach(method SPH SPH-T mSPH-T mSPH-T-K)
 endforeach()
 msph_case_test(case.badInput badInput.sh)
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
+
+# Long validation runs (./Alltest -validation): the method comparison behind
+# the README's tables, about 6 minutes on 2 cores.
+add_test(NAME validation.damBreak2D.compareMethods
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tutorials/damBreak2D/compareMethods --out ${CMAKE_BINARY_DIR}/validation/damBreak2D)
+set_tests_properties(validation.damBreak2D.compareMethods PROPERTIES ENVIRONMENT "${msph_case_env}" LABELS validation TIMEOUT 3600)
