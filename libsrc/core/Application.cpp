@@ -57,6 +57,13 @@ void Application::banner(const Arguments& args) const {
     std::cout << "\n\\*---------------------------------------------------------------------------*/\n" << std::flush;
 }
 
+Dictionary Application::openCase(const Arguments& args) const {
+    Dictionary controlDict = Dictionary::read(args.path("system/controlDict"));
+    loadLibraries(controlDict);
+    banner(args);
+    return controlDict;
+}
+
 int Application::run(const std::function<int()>& body) const {
     try {
         return body();

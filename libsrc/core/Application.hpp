@@ -3,6 +3,8 @@
 // FatalError into one clear message and a non-zero exit.
 #pragma once
 
+#include "core/Dictionary.hpp"
+
 #include <boost/program_options.hpp>
 
 #include <functional>
@@ -34,6 +36,9 @@ public:
 
     //- The banner: application, case, libraries loaded.
     void banner(const Arguments& args) const;
+
+    //- Reads system/controlDict, loads its `libs`, prints the banner.
+    Dictionary openCase(const Arguments& args) const;
 
     //- Runs body, printing a FatalError as "<app>: error: <message>" on
     //  stderr and returning 1; never lets an exception escape.

@@ -5,7 +5,6 @@
 #include "SphSolver.hpp"
 
 #include "core/Application.hpp"
-#include "core/Libraries.hpp"
 #include "particles/ParticleIO.hpp"
 
 int main(int argc, char** argv) {
@@ -13,9 +12,7 @@ int main(int argc, char** argv) {
     return app.run([&] {
         msph::Arguments args;
         if (!app.parse(argc, argv, args)) return 0;
-        const msph::Dictionary controlDict = msph::Dictionary::read(args.path("system/controlDict"));
-        msph::loadLibraries(controlDict);
-        app.banner(args);
+        const msph::Dictionary controlDict = app.openCase(args);
         const msph::Time probe(controlDict, args.caseDir);
         const int dim = msph::readDimension(args.caseDir, probe.startName());
         if (dim == 2) {

@@ -17,7 +17,6 @@
 // particles beneath and beside a block (within the wall thickness plus dx of
 // it) likewise, other boundary particles at rho0 (NUMERICS.md).
 #include "core/Application.hpp"
-#include "core/Libraries.hpp"
 #include "core/Time.hpp"
 #include "particles/ParticleGenerators.hpp"
 #include "particles/ParticleIO.hpp"
@@ -132,9 +131,7 @@ int main(int argc, char** argv) {
     return app.run([&] {
         msph::Arguments args;
         if (!app.parse(argc, argv, args)) return 0;
-        const msph::Dictionary controlDict = msph::Dictionary::read(args.path("system/controlDict"));
-        msph::loadLibraries(controlDict);
-        app.banner(args);
+        const msph::Dictionary controlDict = app.openCase(args);
         const msph::Time runTime(controlDict, args.caseDir);
         const msph::Dictionary dict = msph::Dictionary::read(args.path("system/blockParticlesDict"));
         const int dim = dict.get<int>("dimension");
