@@ -1,7 +1,7 @@
 // mSPH: laminar viscosity + sub-particle-scale (SPS) turbulence: Smagorinsky
-// eddy viscosity with Yoshizawa's isotropic part (paper Eqs. 12-15, restored as
-// in Dalrymple & Rogers 2006, Coastal Eng. 53:141-147, Eqs. 8-10, and Gotoh,
-// Shibahara & Sakai 2001, whose SPS closure they follow; NUMERICS.md):
+// eddy viscosity with Yoshizawa's isotropic part (paper Eqs. 12-15, in the
+// form of Dalrymple & Rogers 2006, Coastal Eng. 53:141-147, after Gotoh,
+// Shibahara & Sakai 2001, as NUMERICS.md restores it):
 //
 //   S_ij = (d_j u_i + d_i u_j)/2,  |S| = sqrt(2 S_ij S_ij)
 //   nu_t = (Cs Delta)^2 |S|
@@ -11,7 +11,8 @@
 // The paper's "-1/2" in S and its lost |S|^2 on the CI term are slips. The
 // velocity gradient comes from the raw velocity u in every method; T = 0 on
 // boundary particles. Delta is the initial particle spacing and CI = 0.00066
-// (Blin et al.), as the paper states; DualSPHysics uses CI = 0.0066 and
+// (Blin et al. 2002), as the paper states (TrixiParticles.jl's Dalrymple model
+// defaults to the same Cs and CI); DualSPHysics uses CI = 0.0066 and
 // Delta = dx/sqrt(dim) instead.
 //
 //   constant/turbulenceProperties:
