@@ -32,9 +32,6 @@ struct ArtificialViscosity {
         const double Pi_ab = -alpha * 0.5 * (t.c_a + t.c_b) * mu_ab / (0.5 * (t.rho_a + t.rho_b));
         return -t.m_b * Pi_ab * t.G_ab;
     }
-
-    template <int dim>
-    Tensor<dim> stress(const Tensor<dim>&) const { return Tensor<dim>::Zero(); }
 };
 
 }  // namespace msph

@@ -30,9 +30,6 @@ struct LaminarViscosity {
     Vector<dim> acceleration(const PairTerms<dim>& t) const {
         return (t.m_b * 4 * nu0 * t.x_ab.dot(t.G_ab) / ((t.rho_a + t.rho_b) * (t.r2 + t.eta2))) * t.u_ab;
     }
-
-    template <int dim>
-    Tensor<dim> stress(const Tensor<dim>&) const { return Tensor<dim>::Zero(); }
 };
 
 }  // namespace msph
