@@ -88,50 +88,60 @@ private:
             MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
-            Tensor<dim> gradU = Tensor<dim>::Zero();  // plain: sum V_b u_ba (x) grad_a W_ab
+            Tensor<dim> gradU = Tensor<dim>::Zero();
 
-            in.cells.forEachCandidate(a, [&](std::size_t b) {
-                const Vector<dim> x_ab = x_a - P.x[b];
-                const double r2 = x_ab.squaredNorm();
-                const auto k = kernelFor<VarH>(a, b, k0);
-                if (r2 >= k.support2) return;
-                const double r = std::sqrt(r2), q = r * k.invh;
-                const double V_b = P.m[b] / P.rho[b];
-                const Vector<dim> u_ba = P.u[b] - u_a;
-                if constexpr (Corrected) {
-                    const double W = k.W(q);
+            // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
+            // (without the correction, or where it falls back).
+            auto plainVelocityGradient = [&] {
+                in.cells.forEachCandidate(a, [&](std::size_t b) {
+                    const Vector<dim> x_ab = x_a - P.x[b];
+                    const double r2 = x_ab.squaredNorm();
+                    const auto k = kernelFor<VarH>(a, b, k0);
+                    if (r2 >= k.support2 || b == a) return;
+                    const double r = std::sqrt(r2);
+                    gradU.noalias() += (P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r) * (P.u[b] - u_a) * x_ab.transpose();
+                });
+            };
+
+            if constexpr (Corrected) {
+                in.cells.forEachCandidate(a, [&](std::size_t b) {
+                    const Vector<dim> x_ab = x_a - P.x[b];
+                    const double r2 = x_ab.squaredNorm();
+                    const auto k = kernelFor<VarH>(a, b, k0);
+                    if (r2 >= k.support2) return;
+                    const double W = k.W(std::sqrt(r2) * k.invh), V_b = P.m[b] / P.rho[b];
+                    const Vector<dim> u_ba = P.u[b] - u_a;
                     const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
                     A.noalias() += (V_b * W) * p * p.transpose();
                     if constexpr (Viscosity::needsStress) N.noalias() += (V_b * W) * p * u_ba.transpose();
                     if (P.type[b] == fluid) M.noalias() += (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p * u_ba.transpose();
-                }
-                if constexpr (Viscosity::needsStress) {
-                    if (b != a) gradU.noalias() += (V_b * k.dWdr(q) / r) * u_ba * x_ab.transpose();
-                }
-            });
-
-            if constexpr (Corrected) {
+                });
                 const bool ok = invertMoments<dim>(A, C_[a], s_.minReciprocalCondition);
                 corrected_[a] = ok;
                 fallbacks += !ok;
-                if constexpr (Viscosity::needsStress)
+                if constexpr (Viscosity::needsStress) {
                     if (ok) gradU = (C_[a] * N).template bottomRows<dim>().transpose() * invh_a;
+                    else plainVelocityGradient();
+                }
                 Uc_[a] = u_a + s_.xsphEpsilon * (M.transpose() * C_[a].col(0));
+            } else {
+                plainVelocityGradient();
             }
             if constexpr (Viscosity::needsStress) T_[a] = viscosity_.stress(gradU);
         }
         out.fallbacks = fallbacks;
     }
 
-    //- G_ab for particle a (corrected or plain).
-    Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Vector<dim>& plain) const {
+    //- G_ab for particle a: corrected, or plain() where a has no correction.
+    template <class Plain>
+    Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Plain& plain) const {
         if constexpr (Corrected) {
             if (corrected_[a]) {
                 const double invh = 1 / h_[a];
                 return (W * invh) * (C_[a] * momentVector<dim>(x_ab, invh)).template tail<dim>();
             }
         }
-        return plain;
+        return plain();
     }
 
     template <bool VarH>
@@ -167,8 +177,11 @@ private:
                 if (r2 >= k.support2) return;
                 const double r = std::sqrt(r2), q = r * k.invh;
                 const double W = k.W(q);
-                const Vector<dim> plain = r2 > 0 ? Vector<dim>(x_ab * (k.dWdr(q) / r)) : Vector<dim>::Zero();
-                const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain;
+                // grad_a W_ab, evaluated only where a plain gradient is used
+                auto plain = [&]() -> Vector<dim> {
+                    return r2 > 0 ? Vector<dim>(x_ab * (k.dWdr(q) / r)) : Vector<dim>::Zero();
+                };
+                const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain();
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];
                 const double eta2 = VarH ? 0.01 * k.h * k.h : eta2_0;
@@ -177,7 +190,8 @@ private:
                 if (!fluidA) return;
 
                 if (conservative) {
-                    const Vector<dim> G_ba = P.type[b] == fluid ? gradient(b, -x_ab, W, -plain) : Vector<dim>(-plain);
+                    auto minusPlain = [&]() -> Vector<dim> { return -plain(); };
+                    const Vector<dim> G_ba = P.type[b] == fluid ? gradient(b, -x_ab, W, minusPlain) : minusPlain();
                     acc -= (V_a * m_b / rho_b / P.m[a]) * (p_a * G_ab - in.p[b] * G_ba);
                 } else {
                     acc -= m_b * (Prho_a + in.p[b] / (rho_b * rho_b)) * G_ab;
