@@ -42,10 +42,11 @@ Time::Time(const Dictionary& dict, const std::string& caseDir) {
         dict.fatal(dict.entry("stopAt"), "expected endTime, found '" + dict.get<std::string>("stopAt") + "'");
     if (dict.found("timeFormat") && dict.get<std::string>("timeFormat") != "general")
         dict.fatal(dict.entry("timeFormat"), "expected general, found '" + dict.get<std::string>("timeFormat") + "'");
+    timePrecision_ = dict.getOrDefault<int>("timePrecision", 6);
+    if (timePrecision_ < 1 || timePrecision_ > 17) dict.fatal(dict.entry("timePrecision"), "expected 1 to 17");
     const std::string startFrom = dict.getOrDefault<std::string>("startFrom", "startTime");
     if (startFrom == "startTime") {
         startTime_ = dict.getOrDefault<double>("startTime", 0.0);
-        timePrecision_ = dict.getOrDefault<int>("timePrecision", 6);
         startName_ = timeName(startTime_);
     } else if (startFrom == "latestTime") {
         const auto dirs = timeDirectories(caseDir);
@@ -67,9 +68,7 @@ Time::Time(const Dictionary& dict, const std::string& caseDir) {
         dict.fatal(dict.entry("writeFormat"), "expected ascii or binary, found '" + format + "'");
     binary_ = format == "binary";
     writePrecision_ = dict.getOrDefault<int>("writePrecision", 8);
-    timePrecision_ = dict.getOrDefault<int>("timePrecision", 6);
     if (writePrecision_ < 1 || writePrecision_ > 17) dict.fatal(dict.entry("writePrecision"), "expected 1 to 17");
-    if (timePrecision_ < 1 || timePrecision_ > 17) dict.fatal(dict.entry("timePrecision"), "expected 1 to 17");
 }
 
 double Time::nextWriteTime(double t) const {

@@ -28,6 +28,7 @@ public:
         rho_.resize(n);
         h_.resize(n);
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
+        const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fallbacks)
         for (std::size_t a = 0; a < n; ++a) {
@@ -39,7 +40,7 @@ public:
             double sumVW = 0, sumMW = 0;
             cells.forEachCandidate(a, [&](std::size_t b) {
                 const Vector<dim> x_ab = P.x[a] - P.x[b];
-                const KernelAt<Kernel, dim> k(s_.variableH ? 0.5 * (h_[a] + h_[b]) : s_.h);
+                const KernelAt<Kernel, dim> k = s_.variableH ? KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b])) : k0;
                 const double r2 = x_ab.squaredNorm();
                 if (r2 >= k.support2) return;
                 const double W = k.W(std::sqrt(r2) * k.invh);

@@ -50,8 +50,7 @@ std::unique_ptr<InteractionPass<dim>> InteractionPass<dim>::New(const SphSetting
                                                                 const Dictionary& schemes,
                                                                 const Dictionary& turbulence) {
     // Check each name against its own list first, so the message says which
-    // one is wrong and what would be valid.
-    SmoothingKernel::table().lookup(schemes, "kernel");
+    // one is wrong and what would be valid (the kernel: SmoothingKernel::New).
     const std::string model = turbulence.get<std::string>("model");
     checkName(turbulence, turbulence.entry("model"), "viscosity model", "viscosity models", model, keyField(table(), 1),
               "msphTurbulence");

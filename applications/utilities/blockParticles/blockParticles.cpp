@@ -30,6 +30,7 @@ namespace {
 template <int dim>
 struct FluidBlock {
     Vector<dim> min, max;
+    double top;  // height of the still surface along -g
 };
 
 template <int dim>
@@ -68,8 +69,9 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
         e.dict->checkKeys({"type", "min", "max"});
         FluidBlock<dim> b;
         readBox(*e.dict, b.min, b.max);
+        b.top = topOf(b.min, b.max);
         blocks.push_back(b);
-        const double top = topOf(b.min, b.max);
+        const double top = b.top;
         for (const auto& x : fillBox<dim>(b.min, b.max, dx)) {
             const double depth = top - up.dot(x);
             P.add(x, Vector<dim>::Zero(), props.eos.density(rho0 * gMag * depth), mass, fluid);
@@ -106,7 +108,7 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
                 bool near = true;
                 for (int d = 0; d < dim; ++d)
                     near = near && x[d] > b.min[d] - thickness && x[d] < b.max[d] + thickness;
-                const double depth = topOf(b.min, b.max) - up.dot(x);
+                const double depth = b.top - up.dot(x);
                 if (near && depth > 0) rho = std::max(rho, props.eos.density(rho0 * gMag * depth));
             }
             P.add(x, Vector<dim>::Zero(), rho, mass * wallMassFactor(layout), boundary);
