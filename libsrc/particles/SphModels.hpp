@@ -68,14 +68,20 @@ struct PassInput {
     const CellList<dim>& cells;
 };
 
+//- What bounds the time step, from one evaluation of the rates.
+struct StepLimits {
+    double dtCFL = 0;         // min_a h/(c_a + sigma_a)   (Eq. 30)
+    double maxForce = 0;      // max_a |du_a/dt|
+    double maxViscosity = 0;  // max_a (nu + nu_t) of the laminar and SPS terms (0 for artificial viscosity)
+};
+
 //- What a pass writes: rates per particle and the time-step limits.
 template <int dim>
 struct PassOutput {
     std::vector<double>& drhodt;
     std::vector<Vector<dim>>& dudt;
     std::vector<Vector<dim>>& U;     // transport velocity (XSPH-smoothed)
-    double dtCFL = 0;                // min_a h/(c_a + sigma_a)   (Eq. 30)
-    double maxForce = 0;             // max_a |du_a/dt|
+    StepLimits limits;
     long fallbacks = 0;              // fluid particles whose moment matrix was ill-conditioned
 };
 

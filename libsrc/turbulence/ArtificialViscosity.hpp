@@ -24,6 +24,9 @@ struct ArtificialViscosity {
         alpha = coeffs.getPositiveOrDefault("alpha", 0.08, true);
     }
 
+    //- Its damping is bounded by the CFL condition's sigma term, not a viscous bound.
+    double nu() const { return 0; }
+
     template <int dim>
     Vector<dim> acceleration(const PairTerms<dim>& t) const {
         const double ux_ab = t.u_ab.dot(t.x_ab);

@@ -40,6 +40,15 @@ struct LaminarSPS {
     }
     LaminarSPS(double nu, double cs, double ci, double delta) : laminar(nu), Cs(cs), CI(ci), Delta(delta) {}
 
+    double nu() const { return laminar.nu0; }
+
+    //- nu_t = (Cs Delta)^2 |S|
+    template <int dim>
+    double eddyViscosity(const Tensor<dim>& gradU) const {
+        const Tensor<dim> S = 0.5 * (gradU + gradU.transpose());
+        return Cs * Cs * Delta * Delta * std::sqrt(2 * S.squaredNorm());
+    }
+
     //- T = tau/rho from the velocity gradient gradU(i, j) = d u_i / d x_j.
     template <int dim>
     Tensor<dim> stress(const Tensor<dim>& gradU) const {

@@ -25,6 +25,7 @@ struct LaminarViscosity {
         nu0 = coeffs.getPositiveOrDefault("nu", 1e-6, true);
     }
     explicit LaminarViscosity(double nu) : nu0(nu) {}
+    double nu() const { return nu0; }
 
     template <int dim>
     Vector<dim> acceleration(const PairTerms<dim>& t) const {

@@ -63,6 +63,7 @@ private:
 
     template <bool VarH>
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
+        out.limits.maxViscosity = viscosity_.nu();
         if constexpr (needsGather) gather<VarH>(in, out);
         fused<VarH>(in, out);
     }
@@ -73,7 +74,8 @@ private:
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
+        double maxNu_t = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks) reduction(max : maxNu_t)
         for (std::size_t a = 0; a < n; ++a) {
             if (P.type[a] != fluid) {
                 if constexpr (Viscosity::needsStress) T_[a].setZero();
@@ -127,9 +129,13 @@ private:
             } else {
                 plainVelocityGradient();
             }
-            if constexpr (Viscosity::needsStress) T_[a] = viscosity_.stress(gradU);
+            if constexpr (Viscosity::needsStress) {
+                T_[a] = viscosity_.stress(gradU);
+                maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+            }
         }
         out.fallbacks = fallbacks;
+        out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
     //- G_ab for particle a: corrected, or plain() where a has no correction.
@@ -221,8 +227,8 @@ private:
                 out.U[a] = P.u[a];
             }
         }
-        out.dtCFL = dtCFL;
-        out.maxForce = maxForce;
+        out.limits.dtCFL = dtCFL;
+        out.limits.maxForce = maxForce;
     }
 
     //- The velocity continuity and momentum use: U with the correction.

@@ -27,3 +27,4 @@ target_compile_definitions(testSolver PRIVATE MSPH_BIN_DIR="${MSPH_PLATFORM_DIR}
 add_dependencies(testSolver blockParticles)
 msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp LINK msphParticles msphTurbulence)
 add_dependencies(testCorrections msphTurbulence msphCorrections)
+msph_unit_test(testTimeSchemes SOURCES timeSchemes/testTimeSchemes.cpp LINK msphTimeSchemes)

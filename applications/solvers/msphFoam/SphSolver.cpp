@@ -105,9 +105,7 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
     x.checkKeys({"epsilon"});
     s_.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);
     if (s_.xsphEpsilon > 1) x.fatal(x.entry("epsilon"), "must lie in [0, 1]");
-    const std::string scheme = d.getOrDefault<std::string>("timeScheme", "predictorCorrector");
-    if (scheme != "predictorCorrector")
-        d.fatal(d.entry("timeScheme"), "unknown time scheme '" + scheme + "'\nValid time schemes are: predictorCorrector");
+    scheme_ = TimeScheme<dim>::New(d);
     cfl_ = d.getPositiveOrDefault("CFL", 0.3);
     if (cfl_ > 1) d.fatal(d.entry("CFL"), "must lie in (0, 1]");
 }
@@ -149,6 +147,7 @@ void SphSolver<dim>::refreshCells(bool force) {
     hBuild_ = s_.variableH ? 1.02 * h : h;  // a margin for h growing between builds
     cells_.build(P_.x, s_.support * hBuild_ + skin_);
     P_.permute(cells_.cellOrder());
+    if (scheme_) scheme_->permute(cells_.cellOrder());
     cells_.particlesWereSorted();
     xBuild_ = P_.x;
 }
@@ -164,30 +163,16 @@ void SphSolver<dim>::updateEquationOfState() {
 }
 
 template <int dim>
-void SphSolver<dim>::computeRates(PassOutput<dim>& out) {
+const PassOutput<dim>& SphSolver<dim>::evaluate() {
     updateEquationOfState();
-    pass_->compute(PassInput<dim>{P_, p_, c_, cells_}, out);
-    fallbacks_ += out.fallbacks;
+    pass_->compute(PassInput<dim>{P_, p_, c_, cells_}, rates_);
+    fallbacks_ += rates_.fallbacks;
+    return rates_;
 }
 
 template <int dim>
-void SphSolver<dim>::advance(double f) {
-    const std::size_t n = P_.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) {
-        P_.rho[a] = rho0_[a] + f * drhodt_[a];
-        if (P_.type[a] != fluid) continue;
-        P_.x[a] = x0_[a] + f * U_[a];
-        P_.u[a] = u0_[a] + f * dudt_[a];
-    }
-    boundary_->correct(P_);
-}
-
-template <int dim>
-double SphSolver<dim>::chooseDeltaT(const PassOutput<dim>& rates, double target) const {
-    double dt = rates.dtCFL;
-    if (rates.maxForce > 0) dt = std::min(dt, std::sqrt(s_.h / rates.maxForce));
-    dt *= cfl_;
+double SphSolver<dim>::chooseDeltaT(const StepLimits& limits, double target) const {
+    const double dt = scheme_->maxDeltaT(limits, s_.h, cfl_);
     // Land on the next write time (OpenFOAM's adjustTimeStep): take the rest
     // when it fits, or split the last two steps evenly.
     const double remaining = target - state_.time;
@@ -257,7 +242,7 @@ void SphSolver<dim>::run() {
     const long stepStart = state_.step;
     double nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
     double dtFirst = 0;
-    PassOutput<dim> rates{drhodt_, dudt_, U_};
+    const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
 
     while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
         refreshCells(false);
@@ -265,13 +250,12 @@ void SphSolver<dim>::run() {
         u0_ = P_.u;
         rho0_ = P_.rho;
 
-        computeRates(rates);  // stage 1 at state n
-        const double dt = chooseDeltaT(rates, nextWrite);
+        const double dt = scheme_->step(*this, deltaT);
         if (dtFirst == 0) dtFirst = dt;
-        advance(0.5 * dt);
-        computeRates(rates);  // stage 2 at the mid-point
-        advance(dt);
-        if (densityFilter_ && (state_.step + 1) % filterInterval_ == 0) fallbacks_ += densityFilter_->apply(P_, cells_);
+        if (densityFilter_ && (state_.step + 1) % filterInterval_ == 0) {
+            fallbacks_ += densityFilter_->apply(P_, cells_);
+            scheme_->stateChanged();
+        }
 
         const double tOld = state_.time;
         state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
@@ -294,6 +278,7 @@ void SphSolver<dim>::run() {
         }
 
         if (!functions_.empty() || onStep) {
+            updateEquationOfState();  // p from rho^{n+1}, not a stage value
             const SolverView<dim> view{P_, p_, cells_, s_, state_.time, state_.step};
             for (auto& f : functions_) f->execute(view);
             if (onStep) onStep(view);

@@ -1,16 +1,17 @@
 // mSPH: the msphFoam solver loop (weakly compressible SPH).
 //
 // read case -> construct models -> each step: refresh the cell list when the
-// skin requires it -> stage 1 at state n (its rates give dt, Eq. 30) -> half
-// step -> stage 2 -> full step from state n (explicit midpoint, Eqs. 25-29)
-// -> density filter every n steps -> health check -> function objects ->
-// write at write times.
+// skin requires it -> the time scheme's stages, each asking evaluate() for the
+// rates at the current state (boundary pre-pass, equation of state, passes)
+// -> density filter every n steps -> health check -> function objects (with
+// p from rho^{n+1}) -> write at write times.
 #pragma once
 
 #include "core/Dictionary.hpp"
 #include "core/Time.hpp"
 #include "particles/ParticleIO.hpp"
 #include "particles/SphModels.hpp"
+#include "timeSchemes/TimeScheme.hpp"
 
 #include <functional>
 #include <memory>
@@ -20,7 +21,7 @@
 namespace msph {
 
 template <int dim>
-class SphSolver {
+class SphSolver final : public TimeIntegrable<dim> {
 public:
     //- Reads the case; the libraries of controlDict must be loaded already.
     SphSolver(const std::string& caseDir, const Dictionary& controlDict);
@@ -38,15 +39,18 @@ public:
     //- Called after every step (tests use it to sample).
     std::function<void(const SolverView<dim>&)> onStep;
 
+    // TimeIntegrable
+    ParticleSet<dim>& particles() override { return P_; }
+    const PassOutput<dim>& evaluate() override;
+    void correct() override { boundary_->correct(P_); }
+
 private:
     void readSchemes(const Dictionary& schemes);
     void readFunctionObjects();
     void refreshCells(bool force);
     double largestSmoothingLength() const;
     void updateEquationOfState();
-    void computeRates(PassOutput<dim>& out);
-    void advance(double fraction);
-    double chooseDeltaT(const PassOutput<dim>& rates, double target) const;
+    double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
     void write();
 
@@ -59,6 +63,7 @@ private:
     Vector<dim> domainMin_, domainMax_;
 
     std::unique_ptr<InteractionPass<dim>> pass_;
+    std::unique_ptr<TimeScheme<dim>> scheme_;
     std::unique_ptr<BoundaryModel<dim>> boundary_;
     std::unique_ptr<DensityFilter<dim>> densityFilter_;
     long filterInterval_ = 0;
@@ -70,10 +75,11 @@ private:
     TimeState state_;
     CellList<dim> cells_;
     std::vector<Vector<dim>> xBuild_;
-    std::vector<Vector<dim>> x0_, u0_;
+    std::vector<Vector<dim>> x0_, u0_;  // state n, restored when a step fails
     std::vector<double> rho0_;
     std::vector<double> p_, c_, drhodt_;
     std::vector<Vector<dim>> dudt_, U_;
+    PassOutput<dim> rates_{drhodt_, dudt_, U_};
 };
 
 extern template class SphSolver<2>;

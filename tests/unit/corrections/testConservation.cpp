@@ -85,6 +85,6 @@ TEST(VariableSmoothingLength, MatchesConstantHAtTheSameDensity) {
             EXPECT_NEAR(variable.drho[a], fixed.drho[a], 1e-9 * (1 + std::abs(fixed.drho[a]))) << correction;
             EXPECT_LT((variable.dudt[a] - fixed.dudt[a]).norm(), 1e-9 * (1 + fixed.dudt[a].norm())) << correction;
         }
-        EXPECT_NEAR(ov.dtCFL, of.dtCFL, 1e-12);
+        EXPECT_NEAR(ov.limits.dtCFL, of.limits.dtCFL, 1e-12);
     }
 }
