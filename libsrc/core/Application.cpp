@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <iostream>
 
 namespace msph {
@@ -75,6 +76,44 @@ int Application::run(const std::function<int()>& body) const {
         std::cerr << name_ << ": error: " << e.what() << std::endl;
     }
     return 1;
+}
+
+std::vector<std::string> selectTimes(const std::vector<std::string>& all, const Arguments& args) {
+    if (all.empty()) throw FatalError(args.caseDir + ": no time directories with particles/");
+    if (args.has("latestTime")) return {all.back()};
+    if (!args.has("time")) return all;
+    const std::string spec = args.get<std::string>("time");
+    std::vector<std::string> out;
+    std::stringstream ss(spec);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        const auto colon = item.find(':');
+        char* end = nullptr;
+        if (colon == std::string::npos) {
+            const double t = std::strtod(item.c_str(), &end);
+            if (*end) throw FatalError("command line: -time: expected a time or a range a:b, found '" + item + "'");
+            bool found = false;
+            for (const auto& name : all)
+                if (std::abs(std::strtod(name.c_str(), nullptr) - t) <= 1e-9 * std::max(1.0, std::abs(t))) {
+                    out.push_back(name);
+                    found = true;
+                }
+            if (!found) throw FatalError("command line: -time: the case has no time directory " + item);
+        } else {
+            const double lo = std::strtod(item.substr(0, colon).c_str(), nullptr);
+            const double hi = std::strtod(item.substr(colon + 1).c_str(), nullptr);
+            for (const auto& name : all) {
+                const double t = std::strtod(name.c_str(), nullptr);
+                if (t >= lo - 1e-12 && t <= hi + 1e-12) out.push_back(name);
+            }
+        }
+    }
+    return out;
+}
+
+void Application::addTimeOptions() {
+    addOptions()("latestTime", "only the latest time")(
+        "time", boost::program_options::value<std::string>(), "times: 't', 't1,t2' or a range 'a:b'");
 }
 
 }  // namespace msph

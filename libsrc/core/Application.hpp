@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace msph {
 
@@ -23,12 +24,18 @@ public:
     std::string path(const std::string& relative) const;
 };
 
+//- The time directories (names, ascending) that -latestTime / -time select
+//  from `all`: -time 't', 't1,t2' or a range 'a:b'; all without either.
+std::vector<std::string> selectTimes(const std::vector<std::string>& all, const Arguments& args);
+
 class Application {
 public:
     Application(std::string name, std::string synopsis);
 
     //- Add application-specific options (beyond -case and -help).
     boost::program_options::options_description_easy_init addOptions() { return extra_.add_options(); }
+    //- -latestTime and -time (for selectTimes).
+    void addTimeOptions();
 
     //- Parse; on -help prints usage and returns false. A missing case
     //  directory or a bad option is a FatalError.

@@ -400,6 +400,32 @@ template <int N> Eigen::Matrix<double, N, 1> Dictionary::getVector(std::string_v
     }
     return v;
 }
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> Dictionary::getVectorList(std::string_view key) const {
+    const Entry& e = entry(key);
+    const auto& t = e.tokens;
+    const std::string expected = std::string("a list of vectors '(") + (N == 2 ? "(x y) (x y)" : "(x y z) (x y z)") + " ...)'";
+    if (e.isDict() || t.size() < 2 || !t.front().isPunct('(') || !t.back().isPunct(')'))
+        fatal(e, "expected " + expected + ", found '" + e.valueText() + "'");
+    std::vector<Eigen::Matrix<double, N, 1>> out;
+    std::size_t i = 1;
+    while (i + 1 < t.size()) {
+        if (i + N + 1 >= t.size() || !t[i].isPunct('(') || !t[i + N + 1].isPunct(')'))
+            fatal(e, "expected " + expected + " (" + std::to_string(N) + " numbers each), found '" + e.valueText() + "'");
+        Eigen::Matrix<double, N, 1> v;
+        for (int d = 0; d < N; ++d) {
+            const Token& tok = t[i + 1 + d];
+            if (tok.kind != Token::Kind::number || !std::isfinite(tok.number))
+                fatal(e, "expected " + expected + ", found '" + tok.text + "' in vector " + std::to_string(out.size()));
+            v[d] = tok.number;
+        }
+        out.push_back(v);
+        i += N + 2;
+    }
+    return out;
+}
+template std::vector<Eigen::Matrix<double, 2, 1>> Dictionary::getVectorList<2>(std::string_view) const;
+template std::vector<Eigen::Matrix<double, 3, 1>> Dictionary::getVectorList<3>(std::string_view) const;
 template Eigen::Matrix<double, 2, 1> Dictionary::getVector<2>(std::string_view) const;
 template Eigen::Matrix<double, 3, 1> Dictionary::getVector<3>(std::string_view) const;
 

@@ -80,6 +80,8 @@ public:
     double getPositive(std::string_view key, bool allowZero = false) const;
     double getPositiveOrDefault(std::string_view key, double value, bool allowZero = false) const;
     template <int N> Eigen::Matrix<double, N, 1> getVector(std::string_view key) const;
+    //- A list of vectors '((x y) (x y) ...)'; may be empty '()'.
+    template <int N> std::vector<Eigen::Matrix<double, N, 1>> getVectorList(std::string_view key) const;
     //- `( a b c )` of words.
     std::vector<std::string> getWordList(std::string_view key) const;
     std::vector<std::string> getWordListOrDefault(std::string_view key) const;
@@ -112,6 +114,8 @@ template <> bool Dictionary::get<bool>(std::string_view key) const;
 template <> std::string Dictionary::get<std::string>(std::string_view key) const;
 
 extern template Eigen::Matrix<double, 2, 1> Dictionary::getVector<2>(std::string_view) const;
+extern template std::vector<Eigen::Matrix<double, 2, 1>> Dictionary::getVectorList<2>(std::string_view) const;
+extern template std::vector<Eigen::Matrix<double, 3, 1>> Dictionary::getVectorList<3>(std::string_view) const;
 extern template Eigen::Matrix<double, 3, 1> Dictionary::getVector<3>(std::string_view) const;
 
 }  // namespace msph

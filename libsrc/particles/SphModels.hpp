@@ -157,6 +157,8 @@ public:
         std::string name;           // the sub-dictionary's keyword
         std::string outputDir;      // postProcessing/<name>/<startTime>
         const SphSettings<dim>& settings;
+        Vector<dim> domainMin, domainMax;  // where particles may be
+        bool everyCall = false;     // sample at every execute (probeSample), whatever the interval
     };
     using Factory = std::function<std::unique_ptr<FunctionObject>(const Context&, const Dictionary& dict)>;
     static Registry<Factory>& table();

@@ -17,6 +17,7 @@ foreach(method SPH SPH-T mSPH-T mSPH-T-K)
   msph_case_test(case.damBreak2D.${method} damBreak2D.sh ARGS ${method})
 endforeach()
 msph_case_test(case.badInput badInput.sh)
+msph_case_test(case.probes probes.sh)
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
 
 # Long validation runs (./Alltest -validation): the method comparison behind

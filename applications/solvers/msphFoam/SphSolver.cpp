@@ -1,6 +1,6 @@
 #include "SphSolver.hpp"
 
-#include "particles/PhysicalProperties.hpp"
+#include "particles/CaseSettings.hpp"
 
 #include <omp.h>
 
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <tuple>
 
 namespace msph {
 
@@ -20,14 +21,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     logInterval_ = controlDict.getOrDefault<long>("logInterval", 100);
     if (logInterval_ < 1) controlDict.fatal(controlDict.entry("logInterval"), "must be at least 1 (steps)");
 
-    const PhysicalProperties<dim> props(Dictionary::read(caseDir + "/constant/physicalProperties"));
-    s_.rho0 = props.rho0;
-    s_.g = props.g;
-    s_.eos = props.eos;
-    const Dictionary blocks = Dictionary::read(caseDir + "/system/blockParticlesDict");
-    s_.dx = blocks.getPositive("dx");
-
     const Dictionary schemes = Dictionary::read(caseDir + "/system/msphSchemes");
+    s_ = readSphSettings<dim>(caseDir, schemes);
     readSchemes(schemes);
     const Dictionary turbulence = Dictionary::read(caseDir + "/constant/turbulenceProperties");
     turbulence.checkKeys({"model", "artificialCoeffs", "laminarCoeffs", "laminarSPSCoeffs"});
@@ -40,22 +35,7 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
         fatalInput(caseDir + "/" + runTime_.startName() + "/particles/type", 0, "", "the case has no fluid particles");
     state_.time = runTime_.startTime();
 
-    if (schemes.found("domain")) {
-        const Dictionary& d = schemes.subDict("domain");
-        d.checkKeys({"min", "max"});
-        domainMin_ = d.getVector<dim>("min");
-        domainMax_ = d.getVector<dim>("max");
-    } else {
-        // Default: the initial bounding box grown by its own size each way.
-        domainMin_ = domainMax_ = P_.x[0];
-        for (const auto& x : P_.x) {
-            domainMin_ = domainMin_.cwiseMin(x);
-            domainMax_ = domainMax_.cwiseMax(x);
-        }
-        const Vector<dim> size = domainMax_ - domainMin_;
-        domainMin_ -= size;
-        domainMax_ += size;
-    }
+    std::tie(domainMin_, domainMax_) = caseDomain(schemes, P_);
     readFunctionObjects();
 }
 
@@ -63,28 +43,7 @@ template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient",
                  "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain"});
-    s_.kernel = d.get<std::string>("kernel");
-    const auto kernel = SmoothingKernel::New(d, dim);
-    s_.support = kernel->support();
-
-    const Dictionary& hd = d.subDictOrEmpty("smoothingLength");
-    hd.checkKeys({"hdx", "variable"});
-    s_.h = hd.getPositiveOrDefault("hdx", 1.25) * s_.dx;
-    s_.variableH = hd.getOrDefault<bool>("variable", false);
-    s_.eta2 = 0.01 * s_.h * s_.h;
     skin_ = 0.2 * s_.h;
-
-    const Dictionary& cc = d.subDictOrEmpty("completenessCoeffs");
-    cc.checkKeys({"minReciprocalCondition"});
-    s_.minReciprocalCondition = cc.getPositiveOrDefault("minReciprocalCondition", 1e-3);
-    if (s_.minReciprocalCondition >= 1)
-        cc.fatal(cc.entry("minReciprocalCondition"), "must lie in (0, 1): it bounds lambda_min/lambda_max of the moment matrix");
-
-    const std::string momentum = d.getOrDefault<std::string>("momentumGradient", "consistent");
-    if (momentum != "consistent" && momentum != "conservative")
-        d.fatal(d.entry("momentumGradient"),
-                "unknown momentum gradient '" + momentum + "'\nValid momentum gradients are: conservative consistent");
-    s_.conservativeMomentum = momentum == "conservative";
 
     if (d.found("densityFilter")) {
         const Dictionary& f = d.subDict("densityFilter");
@@ -101,10 +60,6 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
             f.fatal(f.entry("type"), "unknown density filter '" + type + "'\nValid density filters are: none reinitialise");
         }
     }
-    const Dictionary& x = d.subDictOrEmpty("xsph");
-    x.checkKeys({"epsilon"});
-    s_.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);
-    if (s_.xsphEpsilon > 1) x.fatal(x.entry("epsilon"), "must lie in [0, 1]");
     scheme_ = TimeScheme<dim>::New(d);
     cfl_ = d.getPositiveOrDefault("CFL", 0.3);
     if (cfl_ > 1) d.fatal(d.entry("CFL"), "must lie in (0, 1]");
@@ -119,7 +74,7 @@ void SphSolver<dim>::readFunctionObjects() {
         if (e.keyword == "FoamFile") continue;
         if (!e.isDict()) d.fatal(e, "expected a function-object dictionary '{ type ...; }'");
         const std::string out = caseDir_ + "/postProcessing/" + e.keyword + "/" + runTime_.startName();
-        const typename FunctionObject<dim>::Context context{e.keyword, out, s_};
+        const typename FunctionObject<dim>::Context context{e.keyword, out, s_, domainMin_, domainMax_};
         functions_.push_back(FunctionObject<dim>::table().lookup(*e.dict, "type")(context, *e.dict));
     }
 }
@@ -210,6 +165,15 @@ std::string SphSolver<dim>::checkHealth() const {
 }
 
 template <int dim>
+void SphSolver<dim>::executeFunctionObjects() {
+    if (functions_.empty() && !onStep) return;
+    updateEquationOfState();  // p from rho^{n+1}, not a stage value
+    const SolverView<dim> view{P_, p_, cells_, s_, state_.time, state_.step};
+    for (auto& f : functions_) f->execute(view);
+    if (onStep) onStep(view);
+}
+
+template <int dim>
 void SphSolver<dim>::write() {
     updateEquationOfState();
     const std::string name = runTime_.timeName(state_.time);
@@ -243,6 +207,7 @@ void SphSolver<dim>::run() {
     double nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
     double dtFirst = 0;
     const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
+    executeFunctionObjects();  // at the start time too, as OpenFOAM does
 
     while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
         refreshCells(false);
@@ -277,12 +242,7 @@ void SphSolver<dim>::run() {
                              runTime_.timeName(tOld));
         }
 
-        if (!functions_.empty() || onStep) {
-            updateEquationOfState();  // p from rho^{n+1}, not a stage value
-            const SolverView<dim> view{P_, p_, cells_, s_, state_.time, state_.step};
-            for (auto& f : functions_) f->execute(view);
-            if (onStep) onStep(view);
-        }
+        executeFunctionObjects();
         if (state_.time >= nextWrite) {
             write();
             nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());

@@ -52,6 +52,7 @@ private:
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
+    void executeFunctionObjects();
     void write();
 
     std::string caseDir_;

@@ -14,44 +14,11 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace msph {
 namespace {
-
-std::vector<std::string> selectTimes(const std::vector<std::string>& all, const Arguments& args) {
-    if (args.has("latestTime")) return {all.back()};
-    if (!args.has("time")) return all;
-    const std::string spec = args.get<std::string>("time");
-    std::vector<std::string> out;
-    std::stringstream ss(spec);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        const auto colon = item.find(':');
-        char* end = nullptr;
-        if (colon == std::string::npos) {
-            const double t = std::strtod(item.c_str(), &end);
-            if (*end) throw FatalError("command line: -time: expected a time or a range a:b, found '" + item + "'");
-            bool found = false;
-            for (const auto& name : all)
-                if (std::abs(std::strtod(name.c_str(), nullptr) - t) <= 1e-9 * std::max(1.0, std::abs(t))) {
-                    out.push_back(name);
-                    found = true;
-                }
-            if (!found) throw FatalError("command line: -time: the case has no time directory " + item);
-        } else {
-            const double lo = std::strtod(item.substr(0, colon).c_str(), nullptr);
-            const double hi = std::strtod(item.substr(colon + 1).c_str(), nullptr);
-            for (const auto& name : all) {
-                const double t = std::strtod(name.c_str(), nullptr);
-                if (t >= lo - 1e-12 && t <= hi + 1e-12) out.push_back(name);
-            }
-        }
-    }
-    return out;
-}
 
 int convert(const Arguments& args) {
     const auto all = Time::timeDirectories(args.caseDir);
@@ -118,9 +85,8 @@ int convert(const Arguments& args) {
 
 int main(int argc, char** argv) {
     msph::Application app("msphToVTK", "Writes VTK/<case>_<index>.vtu for each time and VTK/<case>.vtu.series.");
-    app.addOptions()("latestTime", "only the latest time")(
-        "time", boost::program_options::value<std::string>(), "times: 't', 't1,t2' or a range 'a:b'")(
-        "fields", boost::program_options::value<std::string>(), "only these fields, e.g. '(U p)'");
+    app.addTimeOptions();
+    app.addOptions()("fields", boost::program_options::value<std::string>(), "only these fields, e.g. '(U p)'");
     return app.run([&] {
         msph::Arguments args;
         if (!app.parse(argc, argv, args)) return 0;

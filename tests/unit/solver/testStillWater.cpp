@@ -3,6 +3,9 @@
 // pressure of the fluid particles in the bottom tenth of the column is within
 // 3% of rho0 g d at their mean depth d below the current free surface (the
 // highest fluid particle plus dx/2). Standard WCSPH as in the dam break.
+// Over the same window, a probe on the floor reads rho0 g d at the depth of
+// its sampling point (h above the floor) within 2%, a probe at mid-depth
+// within 2%, and a gauge reads the still-water depth within dx/2.
 #include "../core/TestFiles.hpp"
 #include "SphSolver.hpp"
 #include "core/Libraries.hpp"
@@ -10,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 using namespace msph;
 
@@ -19,7 +24,7 @@ const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\
 
 void writeStillWaterCase(const test::TempDir& dir, double endTime) {
     dir.write("system/controlDict", std::string(header) +
-                                        "libs (msphKernels msphTurbulence msphBoundaries);\n"
+                                        "libs (msphKernels msphTurbulence msphBoundaries msphSampling);\n"
                                         "endTime " + std::to_string(endTime) + ";\nwriteInterval 0.5;\nlogInterval 100000;\n");
     // 20 dx wide, 40 dx deep, dx = 1 cm, in a tank 60 dx high
     dir.write("system/blockParticlesDict", std::string(header) +
@@ -32,6 +37,31 @@ void writeStillWaterCase(const test::TempDir& dir, double endTime) {
                                                  "rho0 1000;\ng (0 -9.81);\n"
                                                  "equationOfState { type tait; c0 20; }\n");  // 10 sqrt(g d)
     dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.08; }\n");
+    dir.write("system/probesDict", std::string(header) +
+                                       "pressure { type probes; fields (p); probeLocations ((0.1 0) (0.1 0.2)); }\n"
+                                       "level { type gauges; gaugeLocations ((0.1 0)); }\n");
+}
+
+// Mean of each column of a probe file over rows with time >= from.
+std::vector<double> meanColumns(const std::string& path, double from) {
+    std::ifstream in(path);
+    std::string line;
+    std::vector<double> sum;
+    long rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ss(line);
+        double t, v;
+        ss >> t;
+        if (t < from) continue;
+        for (std::size_t i = 0; ss >> v; ++i) {
+            if (sum.size() <= i) sum.push_back(0);
+            sum[i] += v;
+        }
+        ++rows;
+    }
+    for (double& s : sum) s /= std::max(rows, 1L);
+    return sum;
 }
 
 }  // namespace
@@ -48,7 +78,7 @@ TEST(StillWater, BottomPressureIsHydrostatic) {
     SphSolver<2> solver(dir.path(), controlDict);
 
     const double rho0 = 1000, g = 9.81, dx = 0.01;
-    double sumP = 0, sumHydro = 0;
+    double sumP = 0, sumHydro = 0, sumSurface = 0;
     long samples = 0;
     solver.onStep = [&](const SolverView<2>& v) {
         if (v.time < endTime - window) return;
@@ -66,6 +96,7 @@ TEST(StillWater, BottomPressureIsHydrostatic) {
                 ++n;
             }
         ASSERT_GT(n, 0);
+        sumSurface += surface;
         sumP += p / n;
         sumHydro += rho0 * g * depth / n;
         ++samples;
@@ -76,6 +107,20 @@ TEST(StillWater, BottomPressureIsHydrostatic) {
     std::printf("still water: mean bottom-tenth pressure %.1f Pa, rho0 g d %.1f Pa, ratio %.4f (%ld samples)\n", meanP,
                 meanHydro, meanP / meanHydro, samples);
     EXPECT_NEAR(meanP / meanHydro, 1.0, 0.03);
+
+    const double surface = sumSurface / samples, h = 1.25 * dx;
+    const auto probe = meanColumns(dir.path("postProcessing/pressure/0/p"), endTime - window);
+    const auto level = meanColumns(dir.path("postProcessing/level/0/height"), endTime - window);
+    ASSERT_EQ(probe.size(), 2u);
+    ASSERT_EQ(level.size(), 1u);
+    std::printf("still water: floor probe %.1f Pa vs rho0 g (d - h) %.1f Pa (ratio %.4f); mid-depth probe %.1f Pa vs %.1f "
+                "Pa (ratio %.4f); gauge %.5f m, surface %.5f m\n",
+                probe[0], rho0 * g * (surface - h), probe[0] / (rho0 * g * (surface - h)), probe[1],
+                rho0 * g * (surface - 0.2), probe[1] / (rho0 * g * (surface - 0.2)), level[0], surface);
+    EXPECT_NEAR(probe[0] / (rho0 * g * (surface - h)), 1.0, 0.02);
+    EXPECT_NEAR(probe[1] / (rho0 * g * (surface - 0.2)), 1.0, 0.02);
+    EXPECT_NEAR(level[0], surface, 0.5 * dx);
+    EXPECT_NEAR(level[0], 0.4, 0.5 * dx);
 
     // The column neither leaks nor lost particles, and stays near rest.
     const auto& P = solver.particles();

@@ -1,0 +1,2 @@
+add_executable(probeSample probeSample.cpp)
+target_link_libraries(probeSample PRIVATE msphParticles)

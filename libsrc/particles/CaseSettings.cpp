@@ -1,0 +1,64 @@
+#include "particles/CaseSettings.hpp"
+
+#include "particles/PhysicalProperties.hpp"
+
+namespace msph {
+
+template <int dim>
+SphSettings<dim> readSphSettings(const std::string& caseDir, const Dictionary& d) {
+    SphSettings<dim> s;
+    const PhysicalProperties<dim> props(Dictionary::read(caseDir + "/constant/physicalProperties"));
+    s.rho0 = props.rho0;
+    s.g = props.g;
+    s.eos = props.eos;
+    s.dx = Dictionary::read(caseDir + "/system/blockParticlesDict").getPositive("dx");
+
+    s.kernel = d.get<std::string>("kernel");
+    s.support = SmoothingKernel::New(d, dim)->support();
+    const Dictionary& hd = d.subDictOrEmpty("smoothingLength");
+    hd.checkKeys({"hdx", "variable"});
+    s.h = hd.getPositiveOrDefault("hdx", 1.25) * s.dx;
+    s.variableH = hd.getOrDefault<bool>("variable", false);
+    s.eta2 = 0.01 * s.h * s.h;
+
+    const Dictionary& cc = d.subDictOrEmpty("completenessCoeffs");
+    cc.checkKeys({"minReciprocalCondition"});
+    s.minReciprocalCondition = cc.getPositiveOrDefault("minReciprocalCondition", 1e-3);
+    if (s.minReciprocalCondition >= 1)
+        cc.fatal(cc.entry("minReciprocalCondition"), "must lie in (0, 1): it bounds lambda_min/lambda_max of the moment matrix");
+
+    const std::string momentum = d.getOrDefault<std::string>("momentumGradient", "consistent");
+    if (momentum != "consistent" && momentum != "conservative")
+        d.fatal(d.entry("momentumGradient"),
+                "unknown momentum gradient '" + momentum + "'\nValid momentum gradients are: conservative consistent");
+    s.conservativeMomentum = momentum == "conservative";
+
+    const Dictionary& x = d.subDictOrEmpty("xsph");
+    x.checkKeys({"epsilon"});
+    s.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);
+    if (s.xsphEpsilon > 1) x.fatal(x.entry("epsilon"), "must lie in [0, 1]");
+    return s;
+}
+
+template <int dim>
+std::pair<Vector<dim>, Vector<dim>> caseDomain(const Dictionary& schemes, const ParticleSet<dim>& P) {
+    if (schemes.found("domain")) {
+        const Dictionary& d = schemes.subDict("domain");
+        d.checkKeys({"min", "max"});
+        return {d.getVector<dim>("min"), d.getVector<dim>("max")};
+    }
+    Vector<dim> lo = P.size() ? P.x[0] : Vector<dim>::Zero(), hi = lo;
+    for (const auto& x : P.x) {
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+    }
+    const Vector<dim> size = hi - lo;
+    return {lo - size, hi + size};
+}
+
+template SphSettings<2> readSphSettings<2>(const std::string&, const Dictionary&);
+template SphSettings<3> readSphSettings<3>(const std::string&, const Dictionary&);
+template std::pair<Vector<2>, Vector<2>> caseDomain<2>(const Dictionary&, const ParticleSet<2>&);
+template std::pair<Vector<3>, Vector<3>> caseDomain<3>(const Dictionary&, const ParticleSet<3>&);
+
+}  // namespace msph

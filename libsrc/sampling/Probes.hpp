@@ -1,0 +1,86 @@
+// mSPH: pressure (and any particle field) at points, OpenFOAM's `probes`.
+//
+//   p, rho, U   Shepard interpolation of the fluid particles (PointSampler)
+//               at the sampling point, at the end of a step (p from rho^{n+1})
+//   pWall       Shepard interpolation of the boundary particles' pressure at
+//               the probe location itself: the pressure the wall model carries
+// A probe on a wall face (boundary particles within its support) samples the
+// fluid at the point moved into the fluid along the wall normal by `offset`
+// (default h), as DualSPHysics' MeasureTool points and GPUSPH's test points
+// are placed; the log lists each sampling point. A probe with no fluid within
+// its support writes nan, and the log says so once.
+//
+//   system/probesDict:
+//     wallPressure
+//     {
+//         type            probes;
+//         fields          (p pWall);          // any of p rho U pWall
+//         probeLocations  ((1.61 0.003) (1.61 0.015));
+//         writeInterval   1e-4;               // [s]; 0 (default): every step
+//         offset          0.0075;             // [m]; default h
+//     }
+// writes postProcessing/<name>/<startTime>/<field>, one column per probe.
+#pragma once
+
+#include "sampling/PointSampler.hpp"
+#include "sampling/SampleFile.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace msph {
+
+//- Registers a function object for both dimensions from its own source file.
+template <template <int> class FO>
+struct RegisterFunctionObject {
+    explicit RegisterFunctionObject(const std::string& name) {
+        add<2>(name);
+        add<3>(name);
+    }
+    template <int dim>
+    static void add(const std::string& name) {
+        FunctionObject<dim>::table().add(name, [](const typename FunctionObject<dim>::Context& c, const Dictionary& d) {
+            return std::make_unique<FO<dim>>(c, d);
+        });
+    }
+};
+
+//- The points of a list entry, each inside the domain (else an error naming
+//  file, line and key), at least one.
+template <int dim>
+std::vector<Vector<dim>> readLocations(const Dictionary& dict, const std::string& key,
+                                       const typename FunctionObject<dim>::Context& context);
+
+//- When a sampling function object is due: every `writeInterval` seconds
+//  (at the first step at or after each multiple), or every call.
+class SampleInterval {
+public:
+    SampleInterval(const Dictionary& dict, bool everyCall);
+    bool due(double time);
+
+private:
+    double interval_ = 0, next_ = -1e300;
+    bool everyCall_;
+};
+
+template <int dim>
+class Probes final : public FunctionObject<dim> {
+public:
+    Probes(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
+    void execute(const SolverView<dim>& view) override;
+
+    //- Where each probe samples the fluid (after the first execute).
+    const std::vector<Vector<dim>>& samplingPoints() const { return sampling_; }
+
+private:
+    std::string name_;
+    PointSampler<dim> sampler_;
+    SampleInterval interval_;
+    std::vector<Vector<dim>> locations_, sampling_;
+    std::vector<std::string> fields_;
+    std::vector<std::unique_ptr<SampleFile>> files_;
+    std::vector<bool> warned_;
+    double offset_;
+};
+
+}  // namespace msph

@@ -1,0 +1,85 @@
+#!/bin/bash
+# Probes and gauges: probeSample on the written times gives the same values as
+# the function objects did during the run (binary output, so the particle
+# state read back is the state sampled), and bad probe input is refused with
+# file, line and key.
+. "$(dirname "$0")/caseFunctions.sh"
+scratchCase damBreak2D/SPH
+set -e
+printf 'endTime 0.06;\nwriteFormat binary;\n' >> system/controlDict
+cat >> system/probesDict <<'DICT'
+wall
+{
+    type            probes;
+    fields          (p pWall rho U);
+    probeLocations  ((0.4572 0.05) (0.2 0.02) (0.3 0.2));   // on the far wall, in the flow, in the air
+}
+levels
+{
+    type            gauges;
+    gaugeLocations  ((0.03 0) (0.2 0) (0.4 0));
+}
+DICT
+blockParticles > log.blockParticles
+msphFoam > log.msphFoam 2>&1 || fail "msphFoam: $(tail -n 3 log.msphFoam)"
+grep -q "wall: probe 0 samples the fluid at (0.451247 0.05) (on a wall, moved along its normal)" log.msphFoam ||
+    fail "probe 0 on the wall x = 0.4572 should sample h = 0.00595 m inside: $(grep 'wall: probe 0' log.msphFoam)"
+grep -q "wall: probe 2 has no fluid within its support" log.msphFoam || fail "no 'no fluid' line for the probe in the air"
+[ "$(grep -c 'wall: probe 2 has no fluid' log.msphFoam)" = 1 ] || fail "the 'no fluid' line should be said once"
+mv postProcessing run
+probeSample > log.probeSample 2>&1 || fail "probeSample: $(tail -n 3 log.probeSample)"
+$PYTHON - <<'PY' || fail "probeSample differs from the in-run function objects"
+import numpy as np, os
+def rows(path):
+    out = {}
+    for line in open(path):
+        if line.startswith('#'): continue
+        t, *v = line.replace('(', ' ').replace(')', ' ').split()
+        out[float(t)] = np.array([float(x) for x in v])
+    return out
+n = 0
+for name, field in [('wall', 'p'), ('wall', 'pWall'), ('wall', 'rho'), ('wall', 'U'), ('levels', 'height')]:
+    run = rows(f'run/{name}/0/{field}')
+    post = rows(f'postProcessing/{name}/0/{field}')
+    assert len(post) == 7, (name, field, sorted(post))
+    for t, v in post.items():
+        match = [k for k in run if abs(k - t) < 1e-12]
+        assert match, (name, field, t)
+        r = run[match[0]]
+        same = np.allclose(np.nan_to_num(r, nan=-1), np.nan_to_num(v, nan=-1), rtol=1e-9, atol=1e-12)
+        assert same, (name, field, t, r, v)
+        n += 1
+h = rows('postProcessing/levels/0/height')
+assert abs(h[0.0][0] - 0.1143) < 0.0047625 / 2, h[0.0]   # the column, at rest: within dx/2
+assert h[0.0][2] == 0, h[0.0]                            # dry floor
+print(f'probeSample matches the in-run function objects at {n} (field, time) pairs; column height at t = 0: {h[0.0][0]:.5f} m')
+PY
+
+# Bad probe input: file, line, key on the first line, non-zero exit.
+cp system/probesDict probesDict.good
+expectFail() {
+    set +e
+    timeout 60 msphFoam > out 2> err
+    rc=$?
+    set -e
+    [ "$rc" = 1 ] || fail "$1: exit $rc, expected 1"
+    head -n 1 err | grep -qF -- "$2" || fail "$1: first line '$(head -n 1 err)', expected '$2'"
+    echo "ok: $1 -> $(head -n 1 err)"
+    cp probesDict.good system/probesDict
+}
+echo "bad { type probes; probeLocations ((5 0.01)); }" >> system/probesDict
+expectFail "probe outside the domain" "system/probesDict:24: probeLocations: point 0 lies outside the domain (component 0 = 5"
+echo "bad { type probes; probeLocations (); }" >> system/probesDict
+expectFail "empty probe list" "system/probesDict:24: probeLocations: the list is empty"
+echo "bad { type probes; fields (p T); probeLocations ((0.1 0.1)); }" >> system/probesDict
+expectFail "unknown probe field" "system/probesDict:24: fields: unknown field 'T'"
+echo "bad { type probes; probeLocations ((0.1 0.1 0.1)); }" >> system/probesDict
+expectFail "3D probe in 2D" "system/probesDict:24: probeLocations: expected a list of vectors"
+echo "bad { type gauges; }" >> system/probesDict
+expectFail "gauge without locations" "system/probesDict:24: gaugeLocations: keyword 'gaugeLocations' is missing"
+set +e
+probeSample -time 7 > out 2> err
+rc=$?
+set -e
+[ "$rc" = 1 ] && head -n 1 err | grep -qF "command line: -time: the case has no time directory 7" || fail "probeSample -time 7: $(cat err)"
+echo "probes: all checks passed"
