@@ -1,1 +1,1 @@
-msph_library(msphBoundaries SOURCES DynamicBoundary.cpp LINK msphParticles)
+msph_library(msphBoundaries SOURCES BoundaryModels.cpp LINK msphParticles OpenMP::OpenMP_CXX)

@@ -34,6 +34,7 @@ struct SphSettings {
     double support = 2;       // kernel support radius / h
     bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
     bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
+    bool boundaryContinuity = true;     // boundary particles integrate continuity (false: the boundary model sets rho)
     double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
 
     //- h_a; the constant h unless variableH.
@@ -122,12 +123,21 @@ public:
     static std::unique_ptr<DensityFilter> New(const SphSettings<dim>& settings, const Dictionary& filterDict);
 };
 
-//- Boundary treatment applied after each update (e.g. density clamp).
+//- Boundary treatment: a pre-pass before each evaluation of the rates (wall
+//  density and pressure from the fluid, where the model needs it) and a
+//  correction after each update (e.g. density clamp).
 template <int dim>
 class BoundaryModel {
 public:
     virtual ~BoundaryModel() = default;
     virtual void correct(ParticleSet<dim>& particles) const = 0;
+
+    //- Whether boundary particles integrate continuity (dynamic boundaries)
+    //  or take their density from prePass.
+    virtual bool integratesDensity() const { return true; }
+    //- Sets the boundary particles' density from the fluid around them; `p`
+    //  holds every particle's pressure at the current state.
+    virtual void prePass(ParticleSet<dim>& /*particles*/, const std::vector<double>& /*p*/, const CellList<dim>& /*cells*/) {}
 
     using Factory = std::function<std::unique_ptr<BoundaryModel>(const SphSettings<dim>&, const Dictionary& dict)>;
     static Registry<Factory>& table();

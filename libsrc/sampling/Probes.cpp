@@ -51,7 +51,9 @@ Probes<dim>::Probes(const typename FunctionObject<dim>::Context& c, const Dictio
     warned_.assign(locations_.size(), false);
     for (const auto& f : fields_) {
         std::vector<std::string> comment;
-        if (f == "pWall") comment = {"pWall [Pa]: boundary particles' pressure, Shepard-interpolated at the probe location"};
+        if (f == "pWall")
+            comment = {"pWall [Pa]: boundary particles' pressure p_w + rho_w g . (x - x_w), brought hydrostatically to the "
+                       "probe location x and Shepard-interpolated there"};
         else
             comment = {f + (f == "p" ? " [Pa]" : f == "rho" ? " [kg/m^3]" : " [m/s]") +
                        ": fluid particles, Shepard-interpolated at the sampling point (the probe, moved " +
@@ -93,7 +95,9 @@ void Probes<dim>::execute(const SolverView<dim>& v) {
             else if (f == "p")
                 file.add(sampler_.template interpolate<double>(v, sampling_[i], fluid, [&](std::size_t b) { return v.p[b]; }));
             else
-                file.add(sampler_.template interpolate<double>(v, locations_[i], boundary, [&](std::size_t b) { return v.p[b]; }));
+                file.add(sampler_.template interpolate<double>(v, locations_[i], boundary, [&](std::size_t b) {
+                    return v.p[b] + P.rho[b] * v.settings.g.dot(locations_[i] - P.x[b]);
+                }));
         }
         file.endRow();
     }

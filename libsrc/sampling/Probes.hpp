@@ -2,8 +2,9 @@
 //
 //   p, rho, U   Shepard interpolation of the fluid particles (PointSampler)
 //               at the sampling point, at the end of a step (p from rho^{n+1})
-//   pWall       Shepard interpolation of the boundary particles' pressure at
-//               the probe location itself: the pressure the wall model carries
+//   pWall       the pressure the wall model carries: Shepard interpolation at
+//               the probe location x of the boundary particles' p_w + rho_w g . (x - x_w)
+//               (each brought hydrostatically from its own depth to x)
 // A probe on a wall face (boundary particles within its support) samples the
 // fluid at the point moved into the fluid along the wall normal by `offset`
 // (default h), as DualSPHysics' MeasureTool points and GPUSPH's test points

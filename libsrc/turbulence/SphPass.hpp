@@ -156,13 +156,19 @@ private:
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
-        const bool conservative = s_.conservativeMomentum;
+        const bool conservative = s_.conservativeMomentum, boundaryContinuity = s_.boundaryContinuity;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
         double dtCFL = 1e300, maxForce = 0;
 
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
         for (std::size_t a = 0; a < n; ++a) {
             const bool fluidA = P.type[a] == fluid;
+            if (!fluidA && !boundaryContinuity) {  // the boundary model sets its density
+                out.drhodt[a] = 0;
+                out.dudt[a].setZero();
+                out.U[a] = P.u[a];
+                continue;
+            }
             const Vector<dim>& x_a = P.x[a];
             const Vector<dim> u_a = velocity(P, a);
             const double rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], V_a = P.m[a] / rho_a;

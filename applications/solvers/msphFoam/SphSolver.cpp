@@ -26,8 +26,9 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     readSchemes(schemes);
     const Dictionary turbulence = Dictionary::read(caseDir + "/constant/turbulenceProperties");
     turbulence.checkKeys({"model", "artificialCoeffs", "laminarCoeffs", "laminarSPSCoeffs"});
-    pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
     boundary_ = BoundaryModel<dim>::New(s_, schemes.subDict("boundary"));
+    s_.boundaryContinuity = boundary_->integratesDensity();
+    pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
 
     std::vector<double> pRead;
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
@@ -110,6 +111,11 @@ void SphSolver<dim>::refreshCells(bool force) {
 template <int dim>
 void SphSolver<dim>::updateEquationOfState() {
     const std::size_t n = P_.size();
+    if (!s_.boundaryContinuity) {  // the boundary model takes the wall density from the fluid's pressure
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) p_[a] = s_.eos.pressure(P_.rho[a]);
+        boundary_->prePass(P_, p_, cells_);
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         p_[a] = s_.eos.pressure(P_.rho[a]);

@@ -49,6 +49,7 @@ private:
     void readFunctionObjects();
     void refreshCells(bool force);
     double largestSmoothingLength() const;
+    //- p and c of every particle, after the boundary model's pre-pass where it has one.
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;

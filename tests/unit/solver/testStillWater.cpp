@@ -22,7 +22,7 @@ namespace {
 
 const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\n";
 
-void writeStillWaterCase(const test::TempDir& dir, double endTime) {
+void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::string& boundaryType, int layers) {
     dir.write("system/controlDict", std::string(header) +
                                         "libs (msphKernels msphTurbulence msphBoundaries msphSampling);\n"
                                         "endTime " + std::to_string(endTime) + ";\nwriteInterval 0.5;\nlogInterval 100000;\n");
@@ -30,9 +30,10 @@ void writeStillWaterCase(const test::TempDir& dir, double endTime) {
     dir.write("system/blockParticlesDict", std::string(header) +
                                                "dimension 2;\ndx 0.01;\n"
                                                "fluid { water { type box; min (0 0); max (0.2 0.4); } }\n"
-                                               "walls { tank { type box; min (0 0); max (0.2 0.6); layers 2; open (yMax); } }\n");
+                                               "walls { tank { type box; min (0 0); max (0.2 0.6); layers " + std::to_string(layers) +
+                                               "; open (yMax); } }\n");
     dir.write("system/msphSchemes", std::string(header) + "kernel cubicSpline;\nsmoothingLength { hdx 1.25; }\n"
-                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type dynamic; }\n");
+                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type " + boundaryType + "; }\n");
     dir.write("constant/physicalProperties", std::string(header) +
                                                  "rho0 1000;\ng (0 -9.81);\n"
                                                  "equationOfState { type tait; c0 20; }\n");  // 10 sqrt(g d)
@@ -66,10 +67,12 @@ std::vector<double> meanColumns(const std::string& path, double from) {
 
 }  // namespace
 
-TEST(StillWater, BottomPressureIsHydrostatic) {
+namespace {
+
+void stillWater(const std::string& boundaryType, int layers) {
     test::TempDir dir;
     const double endTime = 2.0, window = 0.5;
-    writeStillWaterCase(dir, endTime);
+    writeStillWaterCase(dir, endTime, boundaryType, layers);
     const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
     ASSERT_EQ(std::system(cmd.c_str()), 0);
 
@@ -124,13 +127,25 @@ TEST(StillWater, BottomPressureIsHydrostatic) {
 
     // The column neither leaks nor lost particles, and stays near rest.
     const auto& P = solver.particles();
-    double maxSpeed = 0;
+    double maxSpeed = 0, lowest = 1e9;
     for (std::size_t a = 0; a < P.size(); ++a)
         if (P.type[a] == fluid) {
             maxSpeed = std::max(maxSpeed, P.u[a].norm());
+            lowest = std::min(lowest, P.x[a][1]);
             EXPECT_GT(P.x[a][1], 0.0);
             EXPECT_GT(P.x[a][0], 0.0);
             EXPECT_LT(P.x[a][0], 0.2);
         }
     EXPECT_LT(maxSpeed, 0.05 * std::sqrt(g * 0.4)) << "still water stays still";
+    // The gap between the floor face (y = 0) and the fluid: dx/2 at the start.
+    std::printf("still water (%s): lowest fluid particle %.2f dx above the floor face\n", boundaryType.c_str(), lowest / dx);
+    if (boundaryType == "adami") EXPECT_LT(lowest, dx) << "no gap between fluid and wall wider than dx/2";
 }
+
+}  // namespace
+
+TEST(StillWater, BottomPressureIsHydrostatic) { stillWater("dynamic", 2); }
+
+// Walls whose pressure follows the fluid (Adami et al. 2012), with the three
+// layers their extrapolation needs to fill the kernel support.
+TEST(StillWater, AdamiWallsHoldItWithoutGap) { stillWater("adami", 3); }
