@@ -56,7 +56,7 @@ expectError "unknown viscosity model" "constant/turbulenceProperties:9: model: u
 fresh
 echo "front { type surgeFrontier; }" >> system/probesDict
 expectError "unknown function object" "system/probesDict:13: type: unknown function object 'surgeFrontier'" \
-    "Valid function objects are: surgeFront" msphFoam
+    "Valid function objects are: gauges probes surgeFront" msphFoam
 
 fresh
 echo "walls { tank { layout zigzag; } }" >> system/blockParticlesDict  # merges into the shared walls
@@ -112,6 +112,16 @@ fresh
 echo "momentumGradient conservativ;" >> system/msphSchemes
 expectError "unknown momentum gradient" "system/msphSchemes:18: momentumGradient: unknown momentum gradient 'conservativ'" \
     "Valid momentum gradients are: conservative consistent" msphFoam
+
+fresh
+echo "timeScheme symplectic;" >> system/msphSchemes
+expectError "unknown time scheme" "system/msphSchemes:18: timeScheme: unknown time scheme 'symplectic'" \
+    "Valid time schemes are: predictorCorrector rungeKutta4 velocityVerlet" msphFoam
+
+fresh
+echo "boundary { type mirror; }" >> system/msphSchemes
+expectError "unknown boundary model" "system/msphSchemes:18: type: unknown boundary model 'mirror'" \
+    "Valid boundary models are: adami dynamic" msphFoam
 
 fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .
