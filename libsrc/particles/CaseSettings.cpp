@@ -33,6 +33,17 @@ SphSettings<dim> readSphSettings(const std::string& caseDir, const Dictionary& d
                 "unknown momentum gradient '" + momentum + "'\nValid momentum gradients are: conservative consistent");
     s.conservativeMomentum = momentum == "conservative";
 
+    // densityDiffusion { type none | molteniColagrossi | fourtakas; delta 0.1; }
+    const Dictionary& dd = d.subDictOrEmpty("densityDiffusion");
+    dd.checkKeys({"type", "delta"});
+    const std::string diffusion = dd.getOrDefault<std::string>("type", "none");
+    if (diffusion == "molteniColagrossi") s.densityDiffusion = SphSettings<dim>::Diffusion::molteniColagrossi;
+    else if (diffusion == "fourtakas") s.densityDiffusion = SphSettings<dim>::Diffusion::fourtakas;
+    else if (diffusion != "none")
+        dd.fatal(dd.entry("type"), "unknown density diffusion '" + diffusion +
+                                       "'\nValid density diffusions are: fourtakas molteniColagrossi none");
+    s.delta = dd.getPositiveOrDefault("delta", 0.1, true);
+
     const Dictionary& x = d.subDictOrEmpty("xsph");
     x.checkKeys({"epsilon"});
     s.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);

@@ -35,6 +35,9 @@ struct SphSettings {
     bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
     bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
     bool boundaryContinuity = true;     // boundary particles integrate continuity (false: the boundary model sets rho)
+    //- Density diffusion (delta-SPH), not in the paper: msphSchemes densityDiffusion.
+    enum class Diffusion { none, molteniColagrossi, fourtakas } densityDiffusion = Diffusion::none;
+    double delta = 0.1;
     double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
 
     //- h_a; the constant h unless variableH.

@@ -14,6 +14,10 @@
 //                        + viscosity + g                          a fluid, b all
 //   XSPH       (Eq. 24)  U_a = u_a + epsilon sum_(b fluid) (m_b/rho_ab) u_ba W_ab (uncorrected methods)
 //   time step  (Eq. 30)  sigma_a = max_b |h u_ab . x_ab / (r^2 + eta^2)|
+//   density diffusion (delta-SPH, not in the paper; densityDiffusion in msphSchemes), a and b fluid:
+//     d rho_a/dt += 2 delta h c0 sum_b V_b [(rho_a - rho_b) - (rho^H_a - rho^H_b)] x_ab . grad_a W_ab / (r^2 + eta^2)
+//     = delta h c0 lap(rho - rho^H) with the plain gradient; rho^H_a - rho^H_b = rho0 g . x_ab / c0^2
+//     (Fourtakas et al. 2019, linearised: the Tait slope at rho0) or 0 (Molteni & Colagrossi 2009)
 // G_ab is grad_a W^m_ab for fluid a with the correction, grad_a W_ab
 // otherwise; u is the smoothed U with the correction (mSPH-T-K), else u.
 // Every sum includes the self term b = a (NUMERICS.md).
@@ -65,7 +69,8 @@ private:
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
         out.limits.maxViscosity = viscosity_.nu();
         if constexpr (needsGather) gather<VarH>(in, out);
-        fused<VarH>(in, out);
+        if (s_.densityDiffusion == SphSettings<dim>::Diffusion::none) fused<VarH, false>(in, out);
+        else fused<VarH, true>(in, out);
     }
 
     template <bool VarH>
@@ -150,7 +155,7 @@ private:
         return plain();
     }
 
-    template <bool VarH>
+    template <bool VarH, bool Diffusion>
     void fused(const PassInput<dim>& in, PassOutput<dim>& out) {
         const auto& P = in.particles;
         const std::size_t n = P.size();
@@ -158,6 +163,11 @@ private:
         const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
         const bool conservative = s_.conservativeMomentum, boundaryContinuity = s_.boundaryContinuity;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
+        // density diffusion: 2 delta c0 (times h_ab), and the hydrostatic slope rho0 g / c0^2 (Fourtakas) or 0
+        const double diffusion = 2 * s_.delta * s_.eos.c0;
+        const Vector<dim> hydrostatic = s_.densityDiffusion == SphSettings<dim>::Diffusion::fourtakas
+                                            ? Vector<dim>(s_.rho0 * s_.g / (s_.eos.c0 * s_.eos.c0))
+                                            : Vector<dim>::Zero();
         double dtCFL = 1e300, maxForce = 0;
 
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
@@ -200,6 +210,10 @@ private:
                 drho += m_b * u_ab.dot(G_ab);
                 sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) / (r2 + eta2)));
                 if (!fluidA) return;
+                if constexpr (Diffusion)
+                    if (P.type[b] == fluid && r2 > 0)  // x_ab . grad_a W_ab = r dW/dr
+                        drho += diffusion * k.h * (m_b / rho_b) * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) *
+                                r * k.dWdr(q) / (r2 + eta2);
 
                 if (conservative) {
                     auto minusPlain = [&]() -> Vector<dim> { return -plain(); };

@@ -124,6 +124,11 @@ expectError "unknown boundary model" "system/msphSchemes:18: type: unknown bound
     "Valid boundary models are: adami dynamic" msphFoam
 
 fresh
+echo "densityDiffusion { type deltaSPH; }" >> system/msphSchemes
+expectError "unknown density diffusion" "system/msphSchemes:18: type: unknown density diffusion 'deltaSPH'" \
+    "Valid density diffusions are: fourtakas molteniColagrossi none" msphFoam
+
+fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .
 
 echo "$checks bad-input checks passed"

@@ -42,7 +42,7 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient",
+    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion",
                  "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain"});
     skin_ = 0.2 * s_.h;
 

@@ -172,3 +172,41 @@ TEST(SPS, NoStressForUniformFlowOrRigidRotation) {
         for (std::size_t a = 0; a < patch.P.size(); ++a) EXPECT_LT(patch.dudt[a].norm(), 1e-9) << correction;
     }
 }
+
+// Density diffusion (delta-SPH): the Molteni & Colagrossi term is
+// delta h c0 lap(rho): for rho = rho0 (1 + A (x - xc)^2) it is 2 delta h c0 rho0 A
+// inside the fluid; Fourtakas et al.'s hydrostatic correction makes it vanish
+// exactly (every particle, surfaces included) for a hydrostatic density,
+// which the plain term does not at the free surface.
+TEST(DensityDiffusion, IsTheLaplacianAndSparesHydrostatics) {
+    const int n = 16;
+    for (const auto type : {SphSettings<2>::Diffusion::molteniColagrossi, SphSettings<2>::Diffusion::fourtakas}) {
+        Patch<2> patch(n, 0.0);
+        patch.s.densityDiffusion = type;
+        patch.s.g = Vector<2>(0, -9.81);
+        // rho varies by 0.3% over the patch, as water does (V_b = m_b/rho_b then stays nearly uniform)
+        const double rho0 = patch.s.rho0, c0 = patch.s.eos.c0, A = 0.5, xc = 0.5 * n * patch.s.dx;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) patch.P.rho[a] = rho0 * (1 + A * std::pow(patch.P.x[a][0] - xc, 2));
+        auto pass = patch.pass("artificial", "none");
+        patch.run(*pass);
+        const double expected = 2 * patch.s.delta * patch.s.h * c0 * rho0 * A;
+        double worst = 0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a)
+            if (patch.deepInside(a, n, 3)) worst = std::max(worst, std::abs(patch.drho[a] / expected - 1));
+        std::printf("density diffusion of rho0 (1 + A (x - xc)^2), interior: worst relative error %.4f\n", worst);
+        EXPECT_LT(worst, 0.03) << "the SPH Laplacian on a lattice, interior";
+
+        // hydrostatic density below a surface at y = n dx
+        const double surface = n * patch.s.dx;
+        for (std::size_t a = 0; a < patch.P.size(); ++a)
+            patch.P.rho[a] = rho0 + rho0 * 9.81 * (surface - patch.P.x[a][1]) / (c0 * c0);
+        patch.run(*pass);
+        double largest = 0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) largest = std::max(largest, std::abs(patch.drho[a]));
+        const double scale = patch.s.delta * patch.s.h * c0 * rho0 * 9.81 / (c0 * c0) / patch.s.dx;  // one dx of slope
+        std::printf("density diffusion of a hydrostatic density (%s): largest |d rho/dt| %.3e (scale %.3e)\n",
+                    type == SphSettings<2>::Diffusion::fourtakas ? "fourtakas" : "molteniColagrossi", largest, scale);
+        if (type == SphSettings<2>::Diffusion::fourtakas) EXPECT_LT(largest, 1e-9 * scale);
+        else EXPECT_GT(largest, 0.1 * scale) << "the plain term diffuses hydrostatics at the surface";
+    }
+}
