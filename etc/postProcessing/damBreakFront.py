@@ -16,6 +16,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compareExperiment  # noqa: E402
+
 A = 0.05715   # column width [m]
 G = 9.81
 
@@ -39,10 +42,7 @@ def statistics(T, Z, Texp, Zexp, shift=0.0):
     Te, Ze = Texp[keep] - shift, Zexp[keep]
     if Te.max() > T.max():
         sys.exit(f"damBreakFront: the run ends at T = {T.max():.2f}, before the last measurement T = {Te.max():.2f}")
-    Zs = np.interp(Te, T, Z)
-    M = np.sqrt(np.sum(Zs**2) / np.sum(Ze**2))
-    N = np.sqrt(np.sum((Zs - Ze)**2) / np.sum(Ze**2))
-    return M, N
+    return compareExperiment.statistics(T, Z, Te, Ze)
 
 
 EXPERIMENT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation", "martinMoyce1952",

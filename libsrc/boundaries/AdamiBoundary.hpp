@@ -27,7 +27,7 @@ namespace msph {
 template <int dim, class Kernel>
 class AdamiBoundary final : public BoundaryModel<dim> {
 public:
-    AdamiBoundary(const SphSettings<dim>& s, const Dictionary& dict) : s_(s) { dict.checkKeys({"type"}); }
+    AdamiBoundary(const SphSettings<dim>& s, const Dictionary& dict) : s_(s) { dict.checkKeys({"type", "wallViscosity"}); }
 
     bool integratesDensity() const override { return false; }
 

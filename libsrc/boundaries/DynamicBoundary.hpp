@@ -14,7 +14,7 @@ namespace msph {
 template <int dim>
 class DynamicBoundary final : public BoundaryModel<dim> {
 public:
-    DynamicBoundary(const SphSettings<dim>& s, const Dictionary& dict) : rho0_(s.rho0) { dict.checkKeys({"type"}); }
+    DynamicBoundary(const SphSettings<dim>& s, const Dictionary& dict) : rho0_(s.rho0) { dict.checkKeys({"type", "wallViscosity"}); }
 
     void correct(ParticleSet<dim>& P) const override {
         const std::size_t n = P.size();

@@ -44,6 +44,15 @@ SphSettings<dim> readSphSettings(const std::string& caseDir, const Dictionary& d
                                        "'\nValid density diffusions are: fourtakas molteniColagrossi none");
     s.delta = dd.getPositiveOrDefault("delta", 0.1, true);
 
+    // boundary { wallViscosity noSlip | freeSlip; }: whether the viscous terms
+    // (artificial, laminar, SPS) act between fluid and boundary particles
+    const Dictionary& wall = d.subDictOrEmpty("boundary");
+    const std::string wallViscosity = wall.getOrDefault<std::string>("wallViscosity", "noSlip");
+    if (wallViscosity != "noSlip" && wallViscosity != "freeSlip")
+        wall.fatal(wall.entry("wallViscosity"),
+                   "unknown wall viscosity '" + wallViscosity + "'\nValid wall viscosities are: freeSlip noSlip");
+    s.freeSlipWalls = wallViscosity == "freeSlip";
+
     const Dictionary& x = d.subDictOrEmpty("xsph");
     x.checkKeys({"epsilon"});
     s.xsphEpsilon = x.getPositiveOrDefault("epsilon", 0.5, true);

@@ -35,6 +35,7 @@ struct SphSettings {
     bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
     bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
     bool boundaryContinuity = true;     // boundary particles integrate continuity (false: the boundary model sets rho)
+    bool freeSlipWalls = false;         // boundary { wallViscosity freeSlip; }: no viscous force from walls
     //- Density diffusion (delta-SPH), not in the paper: msphSchemes densityDiffusion.
     enum class Diffusion { none, molteniColagrossi, fourtakas } densityDiffusion = Diffusion::none;
     double delta = 0.1;

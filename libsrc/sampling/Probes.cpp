@@ -40,7 +40,12 @@ template std::vector<Vector<3>> readLocations<3>(const Dictionary&, const std::s
 template <int dim>
 Probes<dim>::Probes(const typename FunctionObject<dim>::Context& c, const Dictionary& dict)
     : name_(c.name), sampler_(c.settings), interval_(dict, c.everyCall) {
-    dict.checkKeys({"type", "fields", "probeLocations", "writeInterval", "offset"});
+    dict.checkKeys({"type", "fields", "probeLocations", "writeInterval", "offset", "normal"});
+    if (dict.found("normal")) {
+        normal_ = dict.getVector<dim>("normal");
+        if (normal_.norm() == 0) dict.fatal(dict.entry("normal"), "must not be the zero vector");
+        normal_.normalize();
+    }
     locations_ = readLocations<dim>(dict, "probeLocations", c);
     fields_ = dict.found("fields") ? dict.getWordList("fields") : std::vector<std::string>{"p"};
     for (const auto& f : fields_)
@@ -68,7 +73,8 @@ void Probes<dim>::execute(const SolverView<dim>& v) {
     if (sampling_.empty()) {
         // Walls do not move: each probe's wall normal is found once.
         for (std::size_t i = 0; i < locations_.size(); ++i) {
-            const Vector<dim> n = sampler_.wallNormal(v, locations_[i]);
+            Vector<dim> n = sampler_.wallNormal(v, locations_[i]);
+            if (n.squaredNorm() > 0 && normal_.squaredNorm() > 0) n = normal_;
             sampling_.push_back(locations_[i] + offset_ * n);
             std::cout << name_ << ": probe " << i << " samples the fluid at (";
             for (int d = 0; d < dim; ++d) std::cout << (d ? " " : "") << sampling_[i][d];

@@ -8,7 +8,10 @@
 // A probe on a wall face (boundary particles within its support) samples the
 // fluid at the point moved into the fluid along the wall normal by `offset`
 // (default h), as DualSPHysics' MeasureTool points and GPUSPH's test points
-// are placed; the log lists each sampling point. A probe with no fluid within
+// are placed; the log lists each sampling point. The normal is `normal`
+// where given (sensors on one wall: give it, since near a corner the
+// estimate below tilts towards the other wall), else estimated as
+// -sum_(b boundary) V_b grad W, normalised. A probe with no fluid within
 // its support writes nan, and the log says so once.
 //
 //   system/probesDict:
@@ -19,6 +22,7 @@
 //         probeLocations  ((1.61 0.003) (1.61 0.015));
 //         writeInterval   1e-4;               // [s]; 0 (default): every step
 //         offset          0.0075;             // [m]; default h
+//         normal          (-1 0);             // into the fluid; default: estimated
 //     }
 // writes postProcessing/<name>/<startTime>/<field>, one column per probe.
 #pragma once
@@ -82,6 +86,7 @@ private:
     std::vector<std::unique_ptr<SampleFile>> files_;
     std::vector<bool> warned_;
     double offset_;
+    Vector<dim> normal_ = Vector<dim>::Zero();  // given, or zero: estimate
 };
 
 }  // namespace msph

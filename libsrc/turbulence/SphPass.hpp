@@ -162,6 +162,7 @@ private:
         const KernelAt<Kernel, dim> k0(s_.h);
         const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
         const bool conservative = s_.conservativeMomentum, boundaryContinuity = s_.boundaryContinuity;
+        const bool freeSlip = s_.freeSlipWalls;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
         // density diffusion: 2 delta c0 (times h_ab), and the hydrostatic slope rho0 g / c0^2 (Fourtakas) or 0
         const double diffusion = 2 * s_.delta * s_.eos.c0;
@@ -222,6 +223,7 @@ private:
                 } else {
                     acc -= m_b * (Prho_a + in.p[b] / (rho_b * rho_b)) * G_ab;
                 }
+                if (freeSlip && P.type[b] != fluid) return;  // walls exert no viscous force
                 const Tensor<dim>* T_b = &zero;
                 const Tensor<dim>* T_a = &zero;
                 if constexpr (Viscosity::needsStress) {

@@ -18,6 +18,8 @@ foreach(method SPH SPH-T mSPH-T mSPH-T-K)
 endforeach()
 msph_case_test(case.badInput badInput.sh)
 msph_case_test(case.probes probes.sh)
+msph_case_test(case.compareExperiment compareExperiment.sh)
+msph_case_test(case.lobovsky2D lobovsky2D.sh)
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
 
 # Long validation runs (./Alltest -validation): the method comparison behind

@@ -210,3 +210,25 @@ TEST(DensityDiffusion, IsTheLaplacianAndSparesHydrostatics) {
         else EXPECT_GT(largest, 0.1 * scale) << "the plain term diffuses hydrostatics at the surface";
     }
 }
+
+// boundary { wallViscosity freeSlip; }: fluid sliding along a wall feels no
+// viscous force from it; noSlip (the default) brakes the layer next to it.
+TEST(WallViscosity, FreeSlipWallsExertNoViscousForce) {
+    for (const bool freeSlip : {false, true}) {
+        Patch<2> patch(12, 0.0);
+        patch.s.freeSlipWalls = freeSlip;
+        // the bottom two rows become a wall; the fluid slides over it at u = (1, 0)
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            if (patch.P.x[a][1] < 2 * patch.s.dx) patch.P.type[a] = boundary;
+            else patch.P.u[a] = Vector<2>(1, 0);
+        }
+        auto pass = patch.pass("laminar", "none", "laminarCoeffs { nu 1e-3; }");
+        patch.run(*pass);
+        double braking = 0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a)
+            if (patch.P.type[a] == fluid && patch.P.x[a][1] < 3 * patch.s.dx) braking = std::min(braking, patch.dudt[a][0]);
+        std::printf("%s: largest braking of the first fluid row %.4g m/s^2\n", freeSlip ? "freeSlip" : "noSlip", braking);
+        if (freeSlip) EXPECT_EQ(braking, 0.0);
+        else EXPECT_LT(braking, -1.0);
+    }
+}

@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""Compare a simulated time series with an experimental one.
+
+The simulated series is a column of a function-object file (OpenFOAM layout,
+postProcessing/<name>/<startTime>/<field>, '#' header lines, then
+'time value value ...'), or any two-column file. The experimental file has
+'#' header lines, then 'time value' rows. Both are put on the experiment's
+axes first: t_exp = t_sim * timeScale, v_exp = v_sim / valueScale (e.g.
+timeScale sqrt(g/H), valueScale rho g H for Lobovsky et al.).
+Reported over the window [a, b] of experimental times (default: all):
+    M = sqrt(sum v_sim^2 / sum v_exp^2),  N = sqrt(sum (v_sim - v_exp)^2 / sum v_exp^2)
+      (the paper's Eqs. 32-33, the simulation interpolated linearly at the experimental times)
+    the peak value and time of each, their relative error |P_sim - P_exp| / P_exp
+    the impulse (the integral of the value over the window) of each, and its relative error
+--lowpass W averages both series over a moving window of W (experiment's time units) first.
+Usage: compareExperiment.py SIM EXP [--column i] [--timeScale s] [--valueScale s] [--window a:b]
+                            [--lowpass W] [--label NAME] [--plot FILE.png]
+Prints one line:  label: M = .. N = .. peak sim .. at .. exp .. at .. (err ..) impulse ... (err ..)
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+
+class InputError(Exception):
+    pass
+
+
+def read_columns(path, min_columns=2):
+    """Rows of numbers after '#' lines; vectors '(x y)' become their components."""
+    if not os.path.exists(path):
+        raise InputError(f"{path}: no such file")
+    rows = []
+    width = None
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            text = line.strip()
+            if not text or text.startswith("#"):
+                continue
+            fields = text.replace("(", " ").replace(")", " ").split()
+            try:
+                values = [float(x) for x in fields]
+            except ValueError:
+                raise InputError(f"{path}:{number}: expected numbers, found '{text[:60]}'")
+            if len(values) < min_columns:
+                raise InputError(f"{path}:{number}: expected at least {min_columns} columns (time value), found {len(values)}")
+            if width is not None and len(values) != width:
+                raise InputError(f"{path}:{number}: expected {width} columns like the rows before, found {len(values)}")
+            width = len(values)
+            rows.append(values)
+    if len(rows) < 2:
+        raise InputError(f"{path}: fewer than two rows of data")
+    data = np.array(rows)
+    if np.any(np.diff(data[:, 0]) <= 0):
+        bad = int(np.argmax(np.diff(data[:, 0]) <= 0)) + 1
+        raise InputError(f"{path}: the time column does not increase (data row {bad + 1})")
+    return data
+
+
+def series(path, column=0):
+    """(t, v) of one value column (0: the first after time) of a file."""
+    data = read_columns(path)
+    if column + 1 >= data.shape[1]:
+        raise InputError(f"{path}: has {data.shape[1] - 1} value columns, column {column} asked for")
+    return data[:, 0], data[:, column + 1]
+
+
+def lowpass(t, v, width):
+    """Moving average over a window of `width` (time units of t), on a uniform grid."""
+    if width <= 0:
+        return t, v
+    dt = np.median(np.diff(t))
+    grid = np.arange(t[0], t[-1], dt)
+    vg = np.interp(grid, t, v)
+    n = max(int(round(width / dt)), 1)
+    return grid, np.convolve(vg, np.ones(n) / n, mode="same")
+
+
+def statistics(ts, vs, te, ve, window=None):
+    """M, N of Eqs. 32-33 at the experimental times within the window."""
+    keep = np.ones_like(te, dtype=bool) if window is None else (te >= window[0]) & (te <= window[1])
+    if ts.max() < te[keep].max():
+        raise InputError(f"the simulation ends at {ts.max():.4g}, before the window's last experimental time {te[keep].max():.4g}")
+    vsim = np.interp(te[keep], ts, vs)
+    M = np.sqrt(np.sum(vsim**2) / np.sum(ve[keep]**2))
+    N = np.sqrt(np.sum((vsim - ve[keep])**2) / np.sum(ve[keep]**2))
+    return M, N
+
+
+def peak(t, v, window=None):
+    keep = np.ones_like(t, dtype=bool) if window is None else (t >= window[0]) & (t <= window[1])
+    i = np.argmax(np.where(keep, v, -np.inf))
+    return v[i], t[i]
+
+
+def impulse(t, v, window):
+    keep = (t >= window[0]) & (t <= window[1])
+    return np.trapz(v[keep], t[keep])
+
+
+def compare(sim, exp, column=0, time_scale=1.0, value_scale=1.0, window=None, peak_window=None, smooth=0.0):
+    ts, vs = series(sim, column)
+    ts, vs = ts * time_scale, vs / value_scale
+    finite = np.isfinite(vs)
+    ts, vs = ts[finite], vs[finite]
+    te, ve = series(exp)
+    ts, vs = lowpass(ts, vs, smooth)
+    te, ve = lowpass(te, ve, smooth)
+    w = window or (te[0], te[-1])
+    M, N = statistics(ts, vs, te, ve, w)
+    pw = peak_window or w
+    ps, tps = peak(ts, vs, pw)
+    pe, tpe = peak(te, ve, pw)
+    Is, Ie = impulse(ts, vs, pw), impulse(te, ve, pw)
+    return {"M": M, "N": N, "peakSim": ps, "peakSimTime": tps, "peakExp": pe, "peakExpTime": tpe,
+            "peakError": abs(ps - pe) / abs(pe), "impulseSim": Is, "impulseExp": Ie,
+            "impulseError": abs(Is - Ie) / abs(Ie), "sim": (ts, vs), "exp": (te, ve)}
+
+
+def line(label, r):
+    return (f"{label}: M = {r['M']:.4f}  N = {r['N']:.4f}  peak sim {r['peakSim']:.4g} at {r['peakSimTime']:.4g}, "
+            f"exp {r['peakExp']:.4g} at {r['peakExpTime']:.4g} (error {r['peakError']:.3f})  impulse sim {r['impulseSim']:.4g}, "
+            f"exp {r['impulseExp']:.4g} (error {r['impulseError']:.3f})")
+
+
+def overlay(curves, out, xlabel="t", ylabel="value", title=""):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for label, (t, v), style in curves:
+        ax.plot(t, v, style, label=label, lw=1)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def window_arg(text):
+    try:
+        a, b = (float(x) for x in text.split(":"))
+    except ValueError:
+        raise InputError(f"command line: --window: expected a:b, found '{text}'")
+    return a, b
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("sim")
+    p.add_argument("exp")
+    p.add_argument("--column", type=int, default=0)
+    p.add_argument("--timeScale", type=float, default=1.0)
+    p.add_argument("--valueScale", type=float, default=1.0)
+    p.add_argument("--window", default=None)
+    p.add_argument("--peakWindow", default=None, help="a:b for the peak and the impulse (default: the window)")
+    p.add_argument("--lowpass", type=float, default=0.0)
+    p.add_argument("--label", default=None)
+    p.add_argument("--plot", default=None)
+    a = p.parse_args()
+    try:
+        w = window_arg(a.window) if a.window else None
+        pw = window_arg(a.peakWindow) if a.peakWindow else None
+        r = compare(a.sim, a.exp, a.column, a.timeScale, a.valueScale, w, pw, a.lowpass)
+    except InputError as e:
+        print(f"compareExperiment: error: {e}", file=sys.stderr)
+        return 1
+    print(line(a.label or os.path.basename(a.sim), r))
+    if a.plot:
+        overlay([("experiment", r["exp"], "k-"), (a.label or "simulation", r["sim"], "r-")], a.plot)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
