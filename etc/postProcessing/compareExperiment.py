@@ -11,6 +11,7 @@ Reported over the window [a, b] of experimental times (default: all):
     M = sqrt(sum v_sim^2 / sum v_exp^2),  N = sqrt(sum (v_sim - v_exp)^2 / sum v_exp^2)
       (the paper's Eqs. 32-33, the simulation interpolated linearly at the experimental times)
     the peak value and time of each, their relative error |P_sim - P_exp| / P_exp
+    the arrival: the first time each reaches half the experiment's peak
     the impulse (the integral of the value over the window) of each, and its relative error
 --lowpass W averages both series over a moving window of W (experiment's time units) first.
 Usage: compareExperiment.py SIM EXP [--column i] [--timeScale s] [--valueScale s] [--window a:b]
@@ -95,6 +96,12 @@ def peak(t, v, window=None):
     return v[i], t[i]
 
 
+def arrival(t, v, level, window):
+    """The first time within the window where v reaches level (nan if never)."""
+    keep = (t >= window[0]) & (t <= window[1]) & (v >= level)
+    return t[keep][0] if keep.any() else np.nan
+
+
 def impulse(t, v, window):
     keep = (t >= window[0]) & (t <= window[1])
     return np.trapz(v[keep], t[keep])
@@ -115,13 +122,15 @@ def compare(sim, exp, column=0, time_scale=1.0, value_scale=1.0, window=None, pe
     pe, tpe = peak(te, ve, pw)
     Is, Ie = impulse(ts, vs, pw), impulse(te, ve, pw)
     return {"M": M, "N": N, "peakSim": ps, "peakSimTime": tps, "peakExp": pe, "peakExpTime": tpe,
+            "arrivalSim": arrival(ts, vs, 0.5 * pe, pw), "arrivalExp": arrival(te, ve, 0.5 * pe, pw),
             "peakError": abs(ps - pe) / abs(pe), "impulseSim": Is, "impulseExp": Ie,
             "impulseError": abs(Is - Ie) / abs(Ie), "sim": (ts, vs), "exp": (te, ve)}
 
 
 def line(label, r):
     return (f"{label}: M = {r['M']:.4f}  N = {r['N']:.4f}  peak sim {r['peakSim']:.4g} at {r['peakSimTime']:.4g}, "
-            f"exp {r['peakExp']:.4g} at {r['peakExpTime']:.4g} (error {r['peakError']:.3f})  impulse sim {r['impulseSim']:.4g}, "
+            f"exp {r['peakExp']:.4g} at {r['peakExpTime']:.4g} (error {r['peakError']:.3f})  arrival sim {r['arrivalSim']:.4g}, "
+            f"exp {r['arrivalExp']:.4g}  impulse sim {r['impulseSim']:.4g}, "
             f"exp {r['impulseExp']:.4g} (error {r['impulseError']:.3f})")
 
 

@@ -28,7 +28,7 @@ $PYTHON - "$out" <<'PY' || fail "wrong statistics: $out"
 import re, sys
 s = sys.argv[1]
 M = float(re.search(r'M = ([0-9.]+)', s).group(1)); N = float(re.search(r'N = ([0-9.]+)', s).group(1))
-err = float(re.search(r'peak sim .* \(error ([0-9.]+)\)  impulse', s).group(1))
+err = float(re.search(r'peak sim .* \(error ([0-9.]+)\)  arrival', s).group(1))
 ierr = float(re.search(r'impulse .* \(error ([0-9.]+)\)$', s).group(1))
 assert abs(M - 1.1) < 1e-3 and abs(N - 0.1) < 1e-3 and abs(err - 0.1) < 1e-3 and abs(ierr - 0.1) < 2e-3, (M, N, err, ierr)
 PY

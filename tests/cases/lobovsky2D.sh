@@ -13,7 +13,7 @@ cat log.compareLobovsky
 $PYTHON - <<'PY' || fail "lobovsky2D figures out of bounds"
 import re
 text = open('log.compareLobovsky').read()
-s1 = re.search(r'sensor 1: .*arrival ([-+0-9.]+)\); impulse [0-9.]+ \(exp [0-9.]+, error (\d+)%\)', text)
+s1 = re.search(r'sensor 1: .*arrival ([-+0-9.]+); .*impulse [0-9.]+ \(exp [0-9.]+, error (\d+)%\)', text)
 h1 = re.search(r'level H1: M = [0-9.]+ N = ([0-9.]+)', text)
 assert s1 and h1, text
 arrival, impulse, N = float(s1.group(1)), float(s1.group(2)) / 100, float(h1.group(1))
