@@ -101,6 +101,22 @@ Registry<typename FunctionObject<dim>::Factory>& FunctionObject<dim>::table() {
     return r;
 }
 
+template <int dim>
+std::vector<std::unique_ptr<FunctionObject<dim>>> FunctionObject<dim>::New(const Dictionary& d, const std::string& caseDir,
+                                                                          const std::string& startName,
+                                                                          const Context& common) {
+    std::vector<std::unique_ptr<FunctionObject>> functions;
+    for (const Entry& e : d.entries()) {
+        if (e.keyword == "FoamFile") continue;
+        if (!e.isDict()) d.fatal(e, "expected a function-object dictionary '{ type ...; }'");
+        Context c = common;
+        c.name = e.keyword;
+        c.outputDir = caseDir + "/postProcessing/" + e.keyword + "/" + startName;
+        functions.push_back(table().lookup(*e.dict, "type")(c, *e.dict));
+    }
+    return functions;
+}
+
 template class InteractionPass<2>;
 template class InteractionPass<3>;
 template class DensityFilter<2>;

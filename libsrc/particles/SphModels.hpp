@@ -176,6 +176,11 @@ public:
     };
     using Factory = std::function<std::unique_ptr<FunctionObject>(const Context&, const Dictionary& dict)>;
     static Registry<Factory>& table();
+
+    //- One function object per sub-dictionary of `dict` (system/probesDict),
+    //  writing under <caseDir>/postProcessing/<name>/<startName>.
+    static std::vector<std::unique_ptr<FunctionObject>> New(const Dictionary& dict, const std::string& caseDir,
+                                                            const std::string& startName, const Context& common);
 };
 
 extern template class InteractionPass<2>;

@@ -70,14 +70,8 @@ template <int dim>
 void SphSolver<dim>::readFunctionObjects() {
     const std::string file = caseDir_ + "/system/probesDict";
     if (!fs::exists(file)) return;
-    const Dictionary d = Dictionary::read(file);
-    for (const Entry& e : d.entries()) {
-        if (e.keyword == "FoamFile") continue;
-        if (!e.isDict()) d.fatal(e, "expected a function-object dictionary '{ type ...; }'");
-        const std::string out = caseDir_ + "/postProcessing/" + e.keyword + "/" + runTime_.startName();
-        const typename FunctionObject<dim>::Context context{e.keyword, out, s_, domainMin_, domainMax_};
-        functions_.push_back(FunctionObject<dim>::table().lookup(*e.dict, "type")(context, *e.dict));
-    }
+    const typename FunctionObject<dim>::Context common{"", "", s_, domainMin_, domainMax_};
+    functions_ = FunctionObject<dim>::New(Dictionary::read(file), caseDir_, runTime_.startName(), common);
 }
 
 template <int dim>

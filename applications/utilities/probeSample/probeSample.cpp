@@ -28,15 +28,8 @@ int sample(const Arguments& args, const std::vector<std::string>& all, const std
 
     const std::string dictFile = args.has("dict") ? args.get<std::string>("dict") : args.path("system/probesDict");
     if (!fs::exists(dictFile)) throw FatalError("command line: -dict: no such file '" + dictFile + "'");
-    const Dictionary d = Dictionary::read(dictFile);
-    std::vector<std::unique_ptr<FunctionObject<dim>>> functions;
-    for (const Entry& e : d.entries()) {
-        if (e.keyword == "FoamFile") continue;
-        if (!e.isDict()) d.fatal(e, "expected a function-object dictionary '{ type ...; }'");
-        const std::string out = args.path("postProcessing/" + e.keyword + "/" + times.front());
-        const typename FunctionObject<dim>::Context context{e.keyword, out, s, domainMin, domainMax, true};
-        functions.push_back(FunctionObject<dim>::table().lookup(*e.dict, "type")(context, *e.dict));
-    }
+    const typename FunctionObject<dim>::Context common{"", "", s, domainMin, domainMax, true};
+    const auto functions = FunctionObject<dim>::New(Dictionary::read(dictFile), args.caseDir, times.front(), common);
     if (functions.empty()) fatalInput(dictFile, 0, "", "no function objects to run");
 
     for (const std::string& t : times) {
