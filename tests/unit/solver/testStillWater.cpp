@@ -5,7 +5,9 @@
 // highest fluid particle plus dx/2). Standard WCSPH as in the dam break.
 // Over the same window, a probe on the floor reads rho0 g d at the depth of
 // its sampling point (h above the floor) within 2%, a probe at mid-depth
-// within 2%, and a gauge reads the still-water depth within dx/2.
+// within 2%, and a gauge reads the still-water depth within dx/2; with adami
+// walls, their pressure brought to the floor face (pWall) reads rho0 g d
+// within 2%.
 #include "../core/TestFiles.hpp"
 #include "SphSolver.hpp"
 #include "core/Libraries.hpp"
@@ -39,7 +41,7 @@ void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::st
                                                  "equationOfState { type tait; c0 20; }\n");  // 10 sqrt(g d)
     dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.08; }\n");
     dir.write("system/probesDict", std::string(header) +
-                                       "pressure { type probes; fields (p); probeLocations ((0.1 0) (0.1 0.2)); }\n"
+                                       "pressure { type probes; fields (p pWall); probeLocations ((0.1 0) (0.1 0.2)); }\n"
                                        "level { type gauges; gaugeLocations ((0.1 0)); }\n");
 }
 
@@ -123,6 +125,11 @@ void stillWater(const std::string& boundaryType, int layers) {
     EXPECT_NEAR(probe[0] / (rho0 * g * (surface - h)), 1.0, 0.02);
     EXPECT_NEAR(probe[1] / (rho0 * g * (surface - 0.2)), 1.0, 0.02);
     EXPECT_NEAR(level[0], surface, 0.5 * dx);
+    // The wall model's pressure brought to the floor face: rho0 g d there.
+    const auto wall = meanColumns(dir.path("postProcessing/pressure/0/pWall"), endTime - window);
+    std::printf("still water (%s): pWall on the floor %.1f Pa vs rho0 g d %.1f Pa (ratio %.4f)\n", boundaryType.c_str(),
+                wall[0], rho0 * g * surface, wall[0] / (rho0 * g * surface));
+    if (boundaryType == "adami") EXPECT_NEAR(wall[0] / (rho0 * g * surface), 1.0, 0.02);
     EXPECT_NEAR(level[0], 0.4, 0.5 * dx);
 
     // The column neither leaks nor lost particles, and stays near rest.
