@@ -26,6 +26,7 @@ grep -q "wall: probe 0 samples the fluid at (0.451247 0.05) (on a wall, moved al
     fail "probe 0 on the wall x = 0.4572 should sample h = 0.00595 m inside: $(grep 'wall: probe 0' log.msphFoam)"
 grep -q "wall: probe 2 has no fluid within its support" log.msphFoam || fail "no 'no fluid' line for the probe in the air"
 [ "$(grep -c 'wall: probe 2 has no fluid' log.msphFoam)" = 1 ] || fail "the 'no fluid' line should be said once"
+[ "$(grep -c 'levels: gauge 2 finds no fluid on its line' log.msphFoam)" = 1 ] || fail "a dry gauge should say so once"
 mv postProcessing run
 probeSample > log.probeSample 2>&1 || fail "probeSample: $(tail -n 3 log.probeSample)"
 $PYTHON - <<'PY' || fail "probeSample differs from the in-run function objects"
