@@ -3,6 +3,8 @@
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -106,12 +108,18 @@ FieldData readField(const std::string& path) {
 
     const char* p = text.c_str() + close + 1;
     const char* end = text.c_str() + text.size();
+    // the line of a position, for messages (counted only when one is needed)
+    // (trailing white space is not counted: an early end names the last line read)
+    auto lineOf = [&](const char* at) {
+        while (at > text.c_str() && std::isspace(static_cast<unsigned char>(at[-1]))) --at;
+        return 1 + static_cast<int>(std::count(text.c_str(), at, '\n'));
+    };
     char* next = nullptr;
     const long long count = std::strtoll(p, &next, 10);
-    if (next == p || count < 0) fatalInput(path, 0, "", "expected the number of values after the header");
+    if (next == p || count < 0) fatalInput(path, lineOf(p), "", "expected the number of values after the header");
     p = next;
     while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
-    if (p >= end || *p != '(') fatalInput(path, 0, "", "expected '(' after the number of values");
+    if (p >= end || *p != '(') fatalInput(path, lineOf(p), "", "expected '(' after the number of values");
     ++p;
     const std::size_t n = static_cast<std::size_t>(count) * f.components;
     if (binary) {
@@ -131,8 +139,11 @@ FieldData readField(const std::string& path) {
             while (p < end && (std::isspace(static_cast<unsigned char>(*p)) || *p == '(' || *p == ')')) ++p;
             const double v = std::strtod(p, &next);
             if (next == p)
-                fatalInput(path, 0, "", "expected " + std::to_string(count) + " values, found only " +
-                                            std::to_string(i / f.components));
+                fatalInput(path, lineOf(p), "", "expected " + std::to_string(count) + " values, found only " +
+                                                    std::to_string(i / f.components));
+            if (!std::isfinite(v))  // strtod takes nan and inf: a field value never is
+                fatalInput(path, lineOf(next), "", "value " + std::to_string(i / f.components) + " is '" +
+                                                    std::string(p, static_cast<std::size_t>(next - p)) + "', not a finite number");
             p = next;
             if (label) f.labels.push_back(static_cast<std::int64_t>(v)); else f.values.push_back(v);
         }
@@ -142,7 +153,11 @@ FieldData readField(const std::string& path) {
         }
     }
     while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
-    if (p >= end || *p != ')') fatalInput(path, 0, "", "expected ')' closing the list (wrong count?)");
+    if (p >= end || *p != ')') fatalInput(path, lineOf(p), "", "expected ')' closing the list (wrong count?)");
+    if (binary)
+        for (std::size_t i = 0; i < f.values.size(); ++i)
+            if (!std::isfinite(f.values[i]))
+                fatalInput(path, 0, "", "binary value " + std::to_string(i / f.components) + " is not a finite number");
     return f;
 }
 

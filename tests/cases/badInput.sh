@@ -84,7 +84,11 @@ expectError "3D vector in a 2D case" "system/blockParticlesDict:13: max: expecte
 
 fresh
 printf 'FoamFile { version 2.0; format ascii; class scalarField; object rho; }\n288\n(\n1000\n1000\n)\n' > 0/particles/rho
-expectError "truncated particle file" "0/particles/rho: expected 288 values, found only 2" "" msphFoam
+expectError "truncated particle file" "0/particles/rho:6: expected 288 values, found only 2" "" msphFoam
+
+fresh
+printf 'FoamFile { version 2.0; format ascii; class scalarField; object rho; }\n3\n(\n1000\nnan\n1000\n)\n' > 0/particles/rho
+expectError "nan in a field file" "0/particles/rho:5: value 1 is 'nan', not a finite number" "" msphFoam
 
 fresh
 sed -i 's/^kernelCorrection  none;/kernelCorrection  completness;/' system/msphSchemes
