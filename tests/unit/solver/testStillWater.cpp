@@ -24,7 +24,10 @@ namespace {
 
 const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\n";
 
-void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::string& boundaryType, int layers) {
+const std::string artificial = "model artificial;\nartificialCoeffs { alpha 0.08; }\n";
+
+void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::string& boundaryType, int layers,
+                         const std::string& extraSchemes = "", const std::string& turbulence = artificial) {
     dir.write("system/controlDict", std::string(header) +
                                         "libs (msphKernels msphTurbulence msphBoundaries msphSampling);\n"
                                         "endTime " + std::to_string(endTime) + ";\nwriteInterval 0.5;\nlogInterval 100000;\n");
@@ -35,11 +38,12 @@ void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::st
                                                "walls { tank { type box; min (0 0); max (0.2 0.6); layers " + std::to_string(layers) +
                                                "; open (yMax); } }\n");
     dir.write("system/msphSchemes", std::string(header) + "kernel cubicSpline;\nsmoothingLength { hdx 1.25; }\n"
-                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type " + boundaryType + "; }\n");
+                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type " + boundaryType + "; }\n" +
+                                                          extraSchemes);
     dir.write("constant/physicalProperties", std::string(header) +
                                                  "rho0 1000;\ng (0 -9.81);\n"
                                                  "equationOfState { type tait; c0 20; }\n");  // 10 sqrt(g d)
-    dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.08; }\n");
+    dir.write("constant/turbulenceProperties", std::string(header) + turbulence);
     dir.write("system/probesDict", std::string(header) +
                                        "pressure { type probes; fields (p pWall); probeLocations ((0.1 0) (0.1 0.2)); }\n"
                                        "level { type gauges; gaugeLocations ((0.1 0)); }\n");
@@ -156,3 +160,37 @@ TEST(StillWater, BottomPressureIsHydrostatic) { stillWater("dynamic", 2); }
 // Walls whose pressure follows the fluid (Adami et al. 2012), with the three
 // layers their extrapolation needs to fill the kernel support.
 TEST(StillWater, AdamiWallsHoldItWithoutGap) { stillWater("adami", 3); }
+
+namespace {
+
+// The top fluid speed after 2 s of still water with laminar + SPS viscosity
+// (nearly inviscid at rest) and the given time scheme.
+double topSpeedWithLaminarSPS(const std::string& scheme) {
+    test::TempDir dir;
+    writeStillWaterCase(dir, 2.0, "dynamic", 2, "timeScheme " + scheme + ";\n",
+                        "model laminarSPS;\nlaminarSPSCoeffs { nu 1e-6; Cs 0.12; CI 0.00066; }\n");
+    const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
+    loadLibraries(controlDict);
+    SphSolver<2> solver(dir.path(), controlDict);
+    solver.run();
+    double top = 0;
+    for (std::size_t a = 0; a < solver.particles().size(); ++a)
+        if (solver.particles().type[a] == fluid) top = std::max(top, solver.particles().u[a].norm());
+    return top;
+}
+
+}  // namespace
+
+// The predictor-corrector at CFL 0.3 amplifies undamped sound (by
+// sqrt(1 + (omega dt)^4/4) per step); laminar + SPS do not damp it, artificial
+// viscosity would. Velocity Verlet is neutral: the column stays at rest.
+TEST(StillWater, VelocityVerletKeepsUndampedWaterStill) {
+    const double scale = std::sqrt(9.81 * 0.4);
+    const double verlet = topSpeedWithLaminarSPS("velocityVerlet"), midpoint = topSpeedWithLaminarSPS("predictorCorrector");
+    std::printf("still water, laminarSPS, 2 s: top speed %.4f sqrt(g d) with velocityVerlet, %.4f with predictorCorrector\n",
+                verlet / scale, midpoint / scale);
+    EXPECT_LT(verlet, 0.01 * scale);
+    EXPECT_GT(midpoint, 5 * verlet);
+}
