@@ -12,7 +12,9 @@
 // so that a wall never pulls the fluid; a wall particle with no fluid near
 // takes rho0. Velocities stay zero: walls enter the viscous terms as fixed.
 // The fluid then meets the wall at the pressure it has itself, with no
-// density excess to hold it off: no gap and no trapped pressure.
+// density excess to hold it off: no gap and no trapped pressure. Known
+// weakness (measured in tutorials/lobovsky2D): fast impact jets can pass
+// through 3 layers; nothing else stops them.
 //
 //   system/msphSchemes:  boundary { type adami; }
 #pragma once
