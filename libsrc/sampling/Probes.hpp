@@ -74,9 +74,6 @@ public:
     Probes(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
 
-    //- Where each probe samples the fluid (after the first execute).
-    const std::vector<Vector<dim>>& samplingPoints() const { return sampling_; }
-
 private:
     std::string name_;
     PointSampler<dim> sampler_;

@@ -16,7 +16,6 @@ template <int dim>
 class PredictorCorrector final : public TimeScheme<dim> {
 public:
     double step(TimeIntegrable<dim>& system, const std::function<double(const StepLimits&)>& deltaT) override;
-    int evaluationsPerStep() const override { return 2; }
 
 private:
     std::vector<Vector<dim>> x0_, u0_;

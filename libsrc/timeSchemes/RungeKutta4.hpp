@@ -14,7 +14,6 @@ template <int dim>
 class RungeKutta4 final : public TimeScheme<dim> {
 public:
     double step(TimeIntegrable<dim>& system, const std::function<double(const StepLimits&)>& deltaT) override;
-    int evaluationsPerStep() const override { return 4; }
 
 private:
     std::vector<Vector<dim>> x0_, u0_, sumU_, sumF_;

@@ -53,9 +53,6 @@ public:
     //- The particles were reordered, new[i] = old[order[i]]: reorder what is carried.
     virtual void permute(const std::vector<std::size_t>& /*order*/) {}
 
-    //- Right-hand-side evaluations per step (for cost comparisons).
-    virtual int evaluationsPerStep() const = 0;
-
     //- The largest stable step for these rates and this CFL number.
     virtual double maxDeltaT(const StepLimits& limits, double h, double cfl) const;
 

@@ -27,7 +27,6 @@ public:
     double step(TimeIntegrable<dim>& system, const std::function<double(const StepLimits&)>& deltaT) override;
     void stateChanged() override { carried_ = false; }
     void permute(const std::vector<std::size_t>& order) override;
-    int evaluationsPerStep() const override { return 2; }
 
 private:
     void carry(const PassOutput<dim>& rates, double dt);
