@@ -40,7 +40,7 @@ public:
             if (P.type[a] == boundary) P.u[a].setZero();
     }
 
-    void prePass(ParticleSet<dim>& P, const std::vector<double>& p, const CellList<dim>& cells) override {
+    void prePass(ParticleSet<dim>& P, const std::vector<double>& p, const NeighbourList<dim>& neighbours) override {
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k(s_.h);
 #pragma omp parallel for schedule(static)
@@ -48,7 +48,7 @@ public:
             if (P.type[w] != boundary) continue;
             const Vector<dim> x_w = P.x[w];
             double sumW = 0, sumPW = 0, sumRhoXW = 0;
-            cells.forEachCandidate(w, [&](std::size_t f) {
+            neighbours.forEach(w, [&](std::size_t f) {
                 if (P.type[f] != fluid) return;
                 const Vector<dim> x_wf = x_w - P.x[f];
                 const double r2 = x_wf.squaredNorm();

@@ -23,10 +23,11 @@ class ReinitialiseDensity final : public DensityFilter<dim> {
 public:
     explicit ReinitialiseDensity(const SphSettings<dim>& s) : s_(s) {}
 
-    long apply(ParticleSet<dim>& P, const CellList<dim>& cells) override {
+    long apply(ParticleSet<dim>& P, const NeighbourList<dim>& neighbours) override {
         const std::size_t n = P.size();
         rho_.resize(n);
         h_.resize(n);
+#pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
@@ -38,7 +39,7 @@ public:
             MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
             MomentVector<dim> r = MomentVector<dim>::Zero();
             double sumVW = 0, sumMW = 0;
-            cells.forEachCandidate(a, [&](std::size_t b) {
+            neighbours.forEach(a, [&](std::size_t b) {
                 const Vector<dim> x_ab = P.x[a] - P.x[b];
                 const KernelAt<Kernel, dim> k = s_.variableH ? KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b])) : k0;
                 const double r2 = x_ab.squaredNorm();

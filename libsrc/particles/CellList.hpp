@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "particles/Vector.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -24,8 +25,11 @@ template <int dim>
 class CellList {
 public:
     //- Bin positions into cells of side cellSize. Throws if the bounding box
-    //  would need an absurd number of cells (particles flying off).
-    void build(const std::vector<Vector<dim>>& x, double cellSize) {
+    //  would need an absurd number of cells (particles flying off). Within a
+    //  cell, particles are ordered by `key` where one is given (the persistent
+    //  id: the order is then a function of the positions alone, so a restart
+    //  reproduces it), else kept in their current order.
+    void build(const std::vector<Vector<dim>>& x, double cellSize, const std::vector<std::int64_t>* key = nullptr) {
         const std::size_t n = x.size();
         cellSize_ = cellSize;
         Vector<dim> lo = Vector<dim>::Constant(0), hi = Vector<dim>::Constant(0);
@@ -53,6 +57,13 @@ public:
         std::vector<std::size_t> fill(cellStart_.begin(), cellStart_.end() - 1);
         sorted_.resize(n);
         for (std::size_t a = 0; a < n; ++a) sorted_[fill[cellOf_[a]]++] = a;
+        if (key) {
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t c = 0; c < nCells; ++c)
+                if (cellStart_[c + 1] - cellStart_[c] > 1)
+                    std::sort(sorted_.begin() + cellStart_[c], sorted_.begin() + cellStart_[c + 1],
+                              [key](std::size_t a, std::size_t b) { return (*key)[a] < (*key)[b]; });
+        }
     }
 
     //- Particle indices in cell order (for re-sorting particle storage).

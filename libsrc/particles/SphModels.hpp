@@ -9,7 +9,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
-#include "particles/CellList.hpp"
+#include "particles/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "particles/TaitEquation.hpp"
 
@@ -70,7 +70,7 @@ struct PassInput {
     const ParticleSet<dim>& particles;
     const std::vector<double>& p;  // pressure, per particle
     const std::vector<double>& c;  // sound speed, per particle
-    const CellList<dim>& cells;
+    const NeighbourList<dim>& neighbours;
 };
 
 //- What bounds the time step, from one evaluation of the rates.
@@ -118,7 +118,7 @@ template <int dim>
 class DensityFilter {
 public:
     virtual ~DensityFilter() = default;
-    virtual long apply(ParticleSet<dim>& particles, const CellList<dim>& cells) = 0;
+    virtual long apply(ParticleSet<dim>& particles, const NeighbourList<dim>& neighbours) = 0;
 
     using Factory = std::function<std::unique_ptr<DensityFilter>(const SphSettings<dim>&)>;
     //- Keyed "<kernel>/<filter kernel>" (shepard | completeness).
@@ -141,7 +141,8 @@ public:
     virtual bool integratesDensity() const { return true; }
     //- Sets the boundary particles' density from the fluid around them; `p`
     //  holds every particle's pressure at the current state.
-    virtual void prePass(ParticleSet<dim>& /*particles*/, const std::vector<double>& /*p*/, const CellList<dim>& /*cells*/) {}
+    virtual void prePass(ParticleSet<dim>& /*particles*/, const std::vector<double>& /*p*/,
+                         const NeighbourList<dim>& /*neighbours*/) {}
 
     using Factory = std::function<std::unique_ptr<BoundaryModel>(const SphSettings<dim>&, const Dictionary& dict)>;
     static Registry<Factory>& table();
@@ -153,7 +154,7 @@ template <int dim>
 struct SolverView {
     const ParticleSet<dim>& particles;
     const std::vector<double>& p;
-    const CellList<dim>& cells;
+    const NeighbourList<dim>& neighbours;
     const SphSettings<dim>& settings;
     double time;
     long step;

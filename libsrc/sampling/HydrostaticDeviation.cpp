@@ -49,7 +49,7 @@ void HydrostaticDeviation<dim>::execute(const SolverView<dim>& v) {
     for (std::size_t a = 0; a < P.size(); ++a) {
         if (P.type[a] != fluid) continue;
         bool nearWall = false;
-        v.cells.forEachCandidate(a, [&](std::size_t b) {
+        v.neighbours.forEach(a, [&](std::size_t b) {
             if (P.type[b] == boundary && (P.x[a] - P.x[b]).squaredNorm() < support * support) nearWall = true;
         });
         if (nearWall) continue;

@@ -33,7 +33,7 @@ public:
     double sum(const SolverView<dim>& v, const Vector<dim>& x, ParticleType t, Add&& add) const {
         const auto& P = v.particles;
         double sumW = 0;
-        v.cells.forEachCandidateNear(x, [&](std::size_t b) {
+        v.neighbours.forEachNear(x, [&](std::size_t b) {
             if (P.type[b] != t) return;
             const double r2 = (x - P.x[b]).squaredNorm();
             if (r2 >= support2_) return;
@@ -65,7 +65,7 @@ public:
     Vector<dim> wallNormal(const SolverView<dim>& v, const Vector<dim>& x) const {
         const auto& P = v.particles;
         Vector<dim> n = Vector<dim>::Zero();
-        v.cells.forEachCandidateNear(x, [&](std::size_t b) {
+        v.neighbours.forEachNear(x, [&](std::size_t b) {
             if (P.type[b] != boundary) return;
             const Vector<dim> x_pb = x - P.x[b];
             const double r2 = x_pb.squaredNorm();

@@ -36,11 +36,11 @@ double SurgeFront<dim>::front(const SolverView<dim>& v, const Vector<dim>& origi
         if (P.type[a] != fluid || up.dot(P.x[a]) - floor >= 2 * h) continue;
         const double xa = (P.x[a] - origin).dot(direction) + 0.5 * v.settings.dx;
         if (xa <= xf) continue;
-        int neighbours = 0;
-        v.cells.forEachCandidateNear(P.x[a], [&](std::size_t b) {
-            if (b != a && P.type[b] == fluid && (P.x[a] - P.x[b]).squaredNorm() < support2) ++neighbours;
+        int count = 0;
+        v.neighbours.forEach(a, [&](std::size_t b) {
+            if (b != a && P.type[b] == fluid && (P.x[a] - P.x[b]).squaredNorm() < support2) ++count;
         });
-        if (neighbours >= minNeighbours) xf = xa;
+        if (count >= minNeighbours) xf = xa;
     }
     return xf;
 }

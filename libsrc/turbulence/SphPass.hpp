@@ -43,6 +43,7 @@ public:
     void compute(const PassInput<dim>& in, PassOutput<dim>& out) override {
         const std::size_t n = in.particles.size();
         h_.resize(n);
+#pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(in.particles.rho[a]);
         if constexpr (Corrected) {
             C_.resize(n);
@@ -100,7 +101,7 @@ private:
             // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
             // (without the correction, or where it falls back).
             auto plainVelocityGradient = [&] {
-                in.cells.forEachCandidate(a, [&](std::size_t b) {
+                in.neighbours.forEach(a, [&](std::size_t b) {
                     const Vector<dim> x_ab = x_a - P.x[b];
                     const double r2 = x_ab.squaredNorm();
                     const auto k = kernelFor<VarH>(a, b, k0);
@@ -111,7 +112,7 @@ private:
             };
 
             if constexpr (Corrected) {
-                in.cells.forEachCandidate(a, [&](std::size_t b) {
+                in.neighbours.forEach(a, [&](std::size_t b) {
                     const Vector<dim> x_ab = x_a - P.x[b];
                     const double r2 = x_ab.squaredNorm();
                     const auto k = kernelFor<VarH>(a, b, k0);
@@ -187,7 +188,7 @@ private:
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
 
-            in.cells.forEachCandidate(a, [&](std::size_t b) {
+            in.neighbours.forEach(a, [&](std::size_t b) {
                 // Fixed boundary particles only integrate continuity, and
                 // boundary-boundary pairs have u_ab = 0. The self term b = a
                 // vanishes with the plain gradient but not with the corrected

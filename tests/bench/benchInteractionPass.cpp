@@ -50,10 +50,8 @@ void interactionPass(benchmark::State& state, const std::string& model, const st
     for (const auto& x : wallBox<dim>(lo, hi, dx, 2, WallLayout::lattice, open))
         P.add(x, Vector<dim>::Zero(), 1000, 1000 * std::pow(dx, dim), boundary);
 
-    CellList<dim> cells;
-    cells.build(P.x, 2 * s.h + 0.2 * s.h);
-    P.permute(cells.cellOrder());
-    cells.particlesWereSorted();
+    NeighbourList<dim> neighbours(0.2 * s.h);
+    neighbours.buildSorted(P, 2 * s.h);
     std::vector<double> p(P.size()), c(P.size()), drho(P.size());
     for (std::size_t a = 0; a < P.size(); ++a) {
         p[a] = s.eos.pressure(P.rho[a]);
@@ -62,7 +60,7 @@ void interactionPass(benchmark::State& state, const std::string& model, const st
     std::vector<Vector<dim>> dudt(P.size()), U(P.size());
     PassOutput<dim> out{drho, dudt, U};
     for (auto _ : state) {
-        pass->compute(PassInput<dim>{P, p, c, cells}, out);
+        pass->compute(PassInput<dim>{P, p, c, neighbours}, out);
         benchmark::DoNotOptimize(drho.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(P.size()));

@@ -43,8 +43,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion",
-                 "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain"});
-    skin_ = 0.2 * s_.h;
+                 "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain", "neighbourSkin"});
+    neighbours_.setSkin(d.getPositiveOrDefault("neighbourSkin", 0.2) * s_.h);
 
     if (d.found("densityFilter")) {
         const Dictionary& f = d.subDict("densityFilter");
@@ -77,29 +77,25 @@ void SphSolver<dim>::readFunctionObjects() {
 template <int dim>
 double SphSolver<dim>::largestSmoothingLength() const {
     if (!s_.variableH) return s_.h;
+    const std::size_t n = P_.size();
     double rhoMin = s_.rho0;
-    for (std::size_t a = 0; a < P_.size(); ++a) rhoMin = std::min(rhoMin, P_.rho[a]);
+#pragma omp parallel for schedule(static) reduction(min : rhoMin)
+    for (std::size_t a = 0; a < n; ++a) rhoMin = std::min(rhoMin, P_.rho[a]);
     return s_.smoothingLength(rhoMin);
 }
 
 template <int dim>
-void SphSolver<dim>::refreshCells(bool force) {
-    // Rebuild when a particle may have moved a quarter of the skin since the
-    // last build: the step about to be taken moves particles far less than
-    // the other quarter (|u| dt <= CFL h |u|/c), so both stages and the
-    // density filter still find every neighbour.
-    const double h = largestSmoothingLength();
-    if (!force && h <= hBuild_) {
-        double maxDisp2 = 0;
-        for (std::size_t a = 0; a < P_.size(); ++a) maxDisp2 = std::max(maxDisp2, (P_.x[a] - xBuild_[a]).squaredNorm());
-        if (16 * maxDisp2 < skin_ * skin_) return;
+void SphSolver<dim>::updateNeighbours(bool stepStart) {
+    const double support = s_.support * largestSmoothingLength();
+    if (stepStart && sortNext_) {
+        sortNext_ = false;
+    } else if (neighbours_.valid(P_, support)) {
+        return;
+    } else if (!stepStart) {  // inside a step: the time scheme holds stage copies in the current order
+        neighbours_.build(P_, support);
+        return;
     }
-    hBuild_ = s_.variableH ? 1.02 * h : h;  // a margin for h growing between builds
-    cells_.build(P_.x, s_.support * hBuild_ + skin_);
-    P_.permute(cells_.cellOrder());
-    if (scheme_) scheme_->permute(cells_.cellOrder());
-    cells_.particlesWereSorted();
-    xBuild_ = P_.x;
+    scheme_->permute(neighbours_.buildSorted(P_, support));
 }
 
 template <int dim>
@@ -108,7 +104,7 @@ void SphSolver<dim>::updateEquationOfState() {
     if (!s_.boundaryContinuity) {  // the boundary model takes the wall density from the fluid's pressure
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) p_[a] = s_.eos.pressure(P_.rho[a]);
-        boundary_->prePass(P_, p_, cells_);
+        boundary_->prePass(P_, p_, neighbours_);
     }
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
@@ -119,8 +115,9 @@ void SphSolver<dim>::updateEquationOfState() {
 
 template <int dim>
 const PassOutput<dim>& SphSolver<dim>::evaluate() {
+    updateNeighbours(false);
     updateEquationOfState();
-    pass_->compute(PassInput<dim>{P_, p_, c_, cells_}, rates_);
+    pass_->compute(PassInput<dim>{P_, p_, c_, neighbours_}, rates_);
     fallbacks_ += rates_.fallbacks;
     return rates_;
 }
@@ -138,46 +135,55 @@ double SphSolver<dim>::chooseDeltaT(const StepLimits& limits, double target) con
 
 template <int dim>
 std::string SphSolver<dim>::checkHealth() const {
-    char buf[256];
-    for (std::size_t a = 0; a < P_.size(); ++a) {
-        const bool finite = P_.x[a].allFinite() && P_.u[a].allFinite() && std::isfinite(P_.rho[a]);
-        if (!finite) {
-            std::snprintf(buf, sizeof buf, "particle %lld has a non-finite position, velocity or density",
-                          static_cast<long long>(P_.id[a]));
-            return buf;
-        }
-        if (P_.type[a] != fluid) continue;
-        if (std::abs(P_.rho[a] / s_.rho0 - 1) > 0.3) {
-            std::snprintf(buf, sizeof buf,
-                          "fluid particle %lld has density %g, more than 30%% from rho0 = %g (time step too large, "
-                          "or c0 too small for the flow?)",
-                          static_cast<long long>(P_.id[a]), P_.rho[a], s_.rho0);
-            return buf;
-        }
+    // What is wrong with particle a: 0 nothing, 1 not finite, 2 density, 3 + d outside the domain along d.
+    auto problem = [&](std::size_t a) {
+        if (!(P_.x[a].allFinite() && P_.u[a].allFinite() && std::isfinite(P_.rho[a]))) return 1;
+        if (P_.type[a] != fluid) return 0;
+        if (std::abs(P_.rho[a] / s_.rho0 - 1) > 0.3) return 2;
         for (int d = 0; d < dim; ++d)
-            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) {
-                std::snprintf(buf, sizeof buf, "fluid particle %lld left the domain (crossed a wall?) at component %d = %g",
-                              static_cast<long long>(P_.id[a]), d, P_.x[a][d]);
-                return buf;
-            }
-    }
-    return {};
+            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) return 3 + d;
+        return 0;
+    };
+    const std::size_t n = P_.size();
+    std::size_t a = n;  // the first failing particle in storage order
+#pragma omp parallel for schedule(static) reduction(min : a)
+    for (std::size_t b = 0; b < n; ++b)
+        if (problem(b)) a = std::min(a, b);
+    if (a == n) return {};
+
+    char buf[256];
+    const auto id = static_cast<long long>(P_.id[a]);
+    const int what = problem(a);
+    if (what == 1)
+        std::snprintf(buf, sizeof buf, "particle %lld has a non-finite position, velocity or density", id);
+    else if (what == 2)
+        std::snprintf(buf, sizeof buf,
+                      "fluid particle %lld has density %g, more than 30%% from rho0 = %g (time step too large, "
+                      "or c0 too small for the flow?)",
+                      id, P_.rho[a], s_.rho0);
+    else
+        std::snprintf(buf, sizeof buf, "fluid particle %lld left the domain (crossed a wall?) at component %d = %g", id,
+                      what - 3, P_.x[a][what - 3]);
+    return buf;
 }
 
 template <int dim>
 void SphSolver<dim>::executeFunctionObjects() {
     if (functions_.empty() && !onStep) return;
+    updateNeighbours(false);
     updateEquationOfState();  // p from rho^{n+1}, not a stage value
-    const SolverView<dim> view{P_, p_, cells_, s_, state_.time, state_.step};
+    const SolverView<dim> view{P_, p_, neighbours_, s_, state_.time, state_.step};
     for (auto& f : functions_) f->execute(view);
     if (onStep) onStep(view);
 }
 
 template <int dim>
 void SphSolver<dim>::write() {
+    updateNeighbours(false);
     updateEquationOfState();
     const std::string name = runTime_.timeName(state_.time);
     writeTimeDirectory<dim>(caseDir_, name, P_, p_, state_, runTime_.binary(), runTime_.writePrecision());
+    sortNext_ = true;  // a run continued from this time starts with a sorted build: so does this one
     std::cout << "Writing time " << name << std::endl;
 }
 
@@ -193,7 +199,7 @@ void SphSolver<dim>::run() {
     dudt_.resize(n);
     U_.resize(n);
     boundary_->correct(P_);
-    refreshCells(true);
+    updateNeighbours(true);
 
     std::cout << "Particles: " << n << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
@@ -210,7 +216,7 @@ void SphSolver<dim>::run() {
     executeFunctionObjects();  // at the start time too, as OpenFOAM does
 
     while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
-        refreshCells(false);
+        updateNeighbours(true);
         x0_ = P_.x;
         u0_ = P_.u;
         rho0_ = P_.rho;
@@ -218,7 +224,8 @@ void SphSolver<dim>::run() {
         const double dt = scheme_->step(*this, deltaT);
         if (dtFirst == 0) dtFirst = dt;
         if (densityFilter_ && (state_.step + 1) % filterInterval_ == 0) {
-            fallbacks_ += densityFilter_->apply(P_, cells_);
+            updateNeighbours(false);
+            fallbacks_ += densityFilter_->apply(P_, neighbours_);
             scheme_->stateChanged();
         }
 

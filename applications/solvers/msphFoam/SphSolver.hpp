@@ -1,10 +1,12 @@
 // mSPH: the msphFoam solver loop (weakly compressible SPH).
 //
-// read case -> construct models -> each step: refresh the cell list when the
-// skin requires it -> the time scheme's stages, each asking evaluate() for the
-// rates at the current state (boundary pre-pass, equation of state, passes)
-// -> density filter every n steps -> health check -> function objects (with
-// p from rho^{n+1}) -> write at write times.
+// read case -> construct models -> each step: rebuild the neighbour list (and
+// re-sort the particles) when its skin is used up -> the time scheme's stages,
+// each asking evaluate() for the rates at the current state (boundary
+// pre-pass, equation of state, passes) -> density filter every n steps ->
+// health check -> function objects (with p from rho^{n+1}) -> write at write
+// times. Every user of the neighbour list first asks whether it is still
+// valid for the current positions; inside a step a rebuild keeps the order.
 #pragma once
 
 #include "core/Dictionary.hpp"
@@ -47,7 +49,9 @@ public:
 private:
     void readSchemes(const Dictionary& schemes);
     void readFunctionObjects();
-    void refreshCells(bool force);
+    //- Make the neighbour list hold every pair within the support now;
+    //  `stepStart`: a rebuild may also re-sort the particles.
+    void updateNeighbours(bool stepStart);
     double largestSmoothingLength() const;
     //- p and c of every particle, after the boundary model's pre-pass where it has one.
     void updateEquationOfState();
@@ -60,7 +64,6 @@ private:
     Time runTime_;
     SphSettings<dim> s_;
     double cfl_ = 0.3;
-    double skin_ = 0;
     long logInterval_ = 100;
     Vector<dim> domainMin_, domainMax_;
 
@@ -70,13 +73,12 @@ private:
     std::unique_ptr<DensityFilter<dim>> densityFilter_;
     long filterInterval_ = 0;
     long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
-    double hBuild_ = 0;         // the largest h the cell list was built for
+    bool sortNext_ = true;      // re-sort at the next step start (after a write: restarts reproduce the order)
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;
 
     ParticleSet<dim> P_;
     TimeState state_;
-    CellList<dim> cells_;
-    std::vector<Vector<dim>> xBuild_;
+    NeighbourList<dim> neighbours_;
     std::vector<Vector<dim>> x0_, u0_;  // state n, restored when a step fails
     std::vector<double> rho0_;
     std::vector<double> p_, c_, drhodt_;

@@ -40,9 +40,9 @@ int sample(const Arguments& args, const std::vector<std::string>& all, const std
             p.resize(P.size());
             for (std::size_t a = 0; a < P.size(); ++a) p[a] = s.eos.pressure(P.rho[a]);
         }
-        CellList<dim> cells;
-        cells.build(P.x, s.support * s.h);
-        const SolverView<dim> view{P, p, cells, s, state.time, state.step};
+        NeighbourList<dim> neighbours;
+        neighbours.build(P, s.support * s.h);
+        const SolverView<dim> view{P, p, neighbours, s, state.time, state.step};
         for (auto& f : functions) f->execute(view);
         std::cout << "Time " << t << ": sampled " << functions.size() << " function object(s)\n";
     }

@@ -16,7 +16,7 @@ template <int dim>
 struct Patch {
     SphSettings<dim> s;
     ParticleSet<dim> P;
-    CellList<dim> cells;
+    NeighbourList<dim> neighbours;
     std::vector<double> p, c, drho;
     std::vector<Vector<dim>> dudt, U;
 
@@ -34,9 +34,8 @@ struct Patch {
             for (int d = 0; d < dim; ++d) x[d] += jitter * s.dx * u(gen);
             P.add(x, Vector<dim>::Zero(), s.rho0, s.rho0 * std::pow(s.dx, dim), fluid);
         }
-        cells.build(P.x, 2 * s.h + 0.2 * s.h);
-        P.permute(cells.cellOrder());
-        cells.particlesWereSorted();
+        neighbours.setSkin(0.2 * s.h);
+        neighbours.buildSorted(P, 2 * s.h);
         const std::size_t N = P.size();
         p.assign(N, 0.0);
         c.assign(N, 20.0);
@@ -57,7 +56,7 @@ struct Patch {
 
     PassOutput<dim> run(InteractionPass<dim>& pass) {
         PassOutput<dim> out{drho, dudt, U};
-        pass.compute(PassInput<dim>{P, p, c, cells}, out);
+        pass.compute(PassInput<dim>{P, p, c, neighbours}, out);
         return out;
     }
 

@@ -62,7 +62,7 @@ TEST(MomentumConservation, CorrectedConsistentFormDrifts) {
 TEST(VariableSmoothingLength, MatchesConstantHAtTheSameDensity) {
     // Every particle at 0.9 rho0: h_a = h0 (1/0.9)^(1/2) for all, so the
     // variable-h pass must equal a constant-h pass at that h, with every
-    // neighbour found in cells sized for h0.
+    // neighbour listed for the larger support.
     for (const std::string correction : {"none", "completeness"}) {
         Patch<2> variable(12, 0.2, 3), fixed(12, 0.2, 3);
         const double h1 = variable.s.h * std::sqrt(1 / 0.9);
@@ -75,7 +75,7 @@ TEST(VariableSmoothingLength, MatchesConstantHAtTheSameDensity) {
                 patch->P.u[a] = Vector<2>(std::sin(31.0 * a), std::cos(17.0 * a));
                 patch->p[a] = 100.0 * std::sin(7.0 * a);
             }
-            patch->cells.build(patch->P.x, 2 * h1 + 0.2 * variable.s.h);
+            patch->neighbours.build(patch->P, 2 * h1);
         }
         auto pv = variable.pass("laminarSPS", correction);
         auto pf = fixed.pass("laminarSPS", correction);

@@ -81,9 +81,7 @@ TEST(CompletenessCorrection, IsolatedParticleFallsBackToShepard) {
     Patch<2> patch(6, 0.1);
     patch.P.add(Vector<2>(0.5, 0.5), Vector<2>(1, 0), 1000, 0.1, fluid);  // alone, far away
     patch.P.add(Vector<2>(0.5 + 0.01, 0.5), Vector<2>(0, 0), 1000, 0.1, fluid);  // and a partner: A is singular
-    patch.cells.build(patch.P.x, 0.05);
-    patch.P.permute(patch.cells.cellOrder());
-    patch.cells.particlesWereSorted();
+    patch.neighbours.buildSorted(patch.P, 0.05);
     const std::size_t N = patch.P.size();
     patch.p.assign(N, 0);
     patch.c.assign(N, 20);
@@ -110,7 +108,7 @@ TEST(DensityFilter, ShepardSumsToOneAndCompletenessReproducesLinearDensity) {
         const ParticleSet<2> before = patch.P;
         auto filter = DensityFilter<2>::table().find(std::string("cubicSpline/") + (variant ? "completeness" : "shepard"));
         ASSERT_NE(filter, nullptr);
-        EXPECT_EQ((*filter)(patch.s)->apply(patch.P, patch.cells), 0);
+        EXPECT_EQ((*filter)(patch.s)->apply(patch.P, patch.neighbours), 0);
         for (std::size_t a = 0; a < patch.P.size(); ++a)
             EXPECT_NEAR(patch.P.rho[a], before.rho[a], 1e-10 * before.rho[a]) << (variant ? "completeness" : "shepard");
     }
@@ -124,7 +122,7 @@ TEST(DensityFilter, ShepardWeightsSumToOneEverywhere) {
     ASSERT_TRUE(loadLibrary("msphCorrections", error)) << error;
     Patch<3> patch(7, 0.15);
     auto filter = (*DensityFilter<3>::table().find("cubicSpline/shepard"))(patch.s);
-    filter->apply(patch.P, patch.cells);
+    filter->apply(patch.P, patch.neighbours);
     for (std::size_t a = 0; a < patch.P.size(); ++a) EXPECT_NEAR(patch.P.rho[a], 1000.0, 1e-9);
 }
 

@@ -2,9 +2,11 @@
 // in 2D and 3D, including particles exactly on cell edges and particles that
 // moved by less than half the skin since the build.
 #include "particles/CellList.hpp"
+#include "particles/NeighbourList.hpp"
 
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -92,5 +94,90 @@ TEST(CellList, SortingKeepsNeighbours) {
         cells.forEachCandidate(a, [&](std::size_t b) { found += (sorted[a] - sorted[b]).norm() < 0.1; });
         for (std::size_t b = 0; b < sorted.size(); ++b) expected += (sorted[a] - sorted[b]).norm() < 0.1;
         ASSERT_EQ(found, expected);
+    }
+}
+
+// The Verlet list: after a build it lists exactly the pairs within support +
+// skin except boundary-boundary ones; while valid() it still holds every pair
+// within the support; a sorted build orders by (cell, id) whatever the order
+// it starts from.
+namespace {
+
+template <int dim>
+ParticleSet<dim> randomParticles(std::size_t n, double size, unsigned seed) {
+    ParticleSet<dim> P;
+    std::mt19937 gen(seed);
+    for (const auto& x : randomPoints<dim>(n, size, seed))
+        P.add(x, Vector<dim>::Zero(), 1000, 1, gen() % 4 == 0 ? boundary : fluid);
+    return P;
+}
+
+template <int dim>
+std::set<std::size_t> listed(const NeighbourList<dim>& list, std::size_t a) {
+    std::set<std::size_t> s;
+    list.forEach(a, [&](std::size_t b) { EXPECT_TRUE(s.insert(b).second) << "listed twice"; });
+    return s;
+}
+
+template <int dim>
+void verletList(std::size_t n, double support, unsigned seed) {
+    ParticleSet<dim> P = randomParticles<dim>(n, 1.0, seed);
+    const double skin = 0.2 * support;
+    NeighbourList<dim> list(skin);
+    list.buildSorted(P, support);
+    ASSERT_TRUE(list.valid(P, support));
+    std::size_t pairs = 0;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+        std::set<std::size_t> expected;
+        for (std::size_t b = 0; b < P.size(); ++b)
+            if ((P.x[a] - P.x[b]).norm() < support + skin && (P.type[a] == fluid || P.type[b] == fluid)) expected.insert(b);
+        ASSERT_EQ(listed(list, a), expected) << "particle " << a;
+        pairs += expected.size();
+    }
+    EXPECT_GT(pairs, 5 * P.size()) << "the test must have neighbours to find";
+
+    // every particle moves by just under half the skin, in a random direction
+    std::mt19937 gen(seed + 1);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    for (auto& x : P.x) {
+        Vector<dim> d;
+        for (int k = 0; k < dim; ++k) d[k] = unit(gen);
+        x += 0.4999 * skin * d.normalized();
+    }
+    ASSERT_TRUE(list.valid(P, support));
+    for (std::size_t a = 0; a < P.size(); ++a) {
+        const auto found = listed(list, a);
+        for (std::size_t b = 0; b < P.size(); ++b)
+            if ((P.x[a] - P.x[b]).norm() < support && (P.type[a] == fluid || P.type[b] == fluid))
+                ASSERT_TRUE(found.count(b)) << "pair (" << a << ", " << b << ") within the support is missing";
+    }
+    // a grown support uses up the skin as displacement does
+    EXPECT_FALSE(list.valid(P, support + 0.01 * skin));
+    P.x[0] += Vector<dim>::Constant(0.3 * skin);  // now beyond half the skin
+    EXPECT_FALSE(list.valid(P, support));
+    P.x.pop_back();
+    EXPECT_FALSE(list.valid(P, support)) << "a list for other particles is never valid";
+}
+
+}  // namespace
+
+TEST(NeighbourList, ListsExactlyThePairsWithinTheRadius2D) { verletList<2>(3000, 0.04, 11); }
+TEST(NeighbourList, ListsExactlyThePairsWithinTheRadius3D) { verletList<3>(4000, 0.12, 12); }
+
+TEST(NeighbourList, SortedBuildOrdersByCellAndId) {
+    ParticleSet<3> P = randomParticles<3>(2000, 1.0, 13), Q = P;
+    std::vector<std::size_t> reversed(Q.size());
+    std::iota(reversed.rbegin(), reversed.rend(), 0);
+    Q.permute(reversed);
+    NeighbourList<3> a(0.01), b(0.01);
+    a.buildSorted(P, 0.1);
+    b.buildSorted(Q, 0.1);
+    EXPECT_EQ(P.id, Q.id);
+    EXPECT_EQ(P.x, Q.x);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        std::vector<std::size_t> la, lb;
+        a.forEach(i, [&](std::size_t k) { la.push_back(k); });
+        b.forEach(i, [&](std::size_t k) { lb.push_back(k); });
+        ASSERT_EQ(la, lb) << "the lists are taken in the same order";
     }
 }

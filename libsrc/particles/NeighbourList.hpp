@@ -1,0 +1,135 @@
+// mSPH: one Verlet neighbour list, shared by every pass until its skin is used up.
+//
+// At a build, each particle a lists every b with |x_ab| < R, R = (the largest
+// kernel support at the build) + skin, found through a cell list of side R.
+// Boundary-boundary pairs are left out: no model needs them (fixed walls
+// exchange nothing with each other). Between builds the list still holds
+// every pair within the current support r_s as long as
+//     r_s + 2 max_a |x_a - x_a(build)| <= R,
+// whatever moved the particles: a stage, a whole step, a density filter or
+// several steps. valid() tests exactly that, so the rule assumes no time
+// scheme; the solver asks before every use.
+//
+// A sorted build also reorders the particles by (cell, id), a key that
+// depends on the positions alone, so a run continued from a written time
+// reproduces the order of an uninterrupted run that rebuilt at that time.
+// Each particle's list is in cell order: sums over it are taken in the same
+// order for any thread count.
+#pragma once
+
+#include "particles/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace msph {
+
+template <int dim>
+class NeighbourList {
+public:
+    //- The distance added to the support; a build lists pairs within support + skin.
+    explicit NeighbourList(double skin = 0) : skin_(skin) {}
+
+    void setSkin(double skin) { skin_ = skin; }
+    double skin() const { return skin_; }
+
+    //- Whether every pair within `support` [m] of the current positions is
+    //  listed (false before the first build).
+    bool valid(const ParticleSet<dim>& P, double support) const {
+        if (xBuild_.size() != P.size()) return false;
+        const std::size_t n = P.size();
+        double maxDisp2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxDisp2)
+        for (std::size_t a = 0; a < n; ++a) maxDisp2 = std::max(maxDisp2, (P.x[a] - xBuild_[a]).squaredNorm());
+        const double room = radius_ - support;  // what the displacement of two particles may use
+        return room >= 0 && 4 * maxDisp2 <= room * room;
+    }
+
+    //- Build for `support` [m], reordering P by (cell, id); returns the order
+    //  applied (new[i] = old[order[i]]) so the caller can permute what it
+    //  holds per particle.
+    const std::vector<std::size_t>& buildSorted(ParticleSet<dim>& P, double support) {
+        radius_ = support + skin_;
+        cells_.build(P.x, radius_, &P.id);
+        order_ = cells_.cellOrder();
+        P.permute(order_);
+        cells_.particlesWereSorted();
+        list(P);
+        return order_;
+    }
+
+    //- Build for `support` [m] in the current particle order.
+    void build(const ParticleSet<dim>& P, double support) {
+        radius_ = support + skin_;
+        cells_.build(P.x, radius_);
+        list(P);
+    }
+
+    //- Call f(b) for every b listed for a (a itself included where a is fluid).
+    //  The caller tests the distance against the current support.
+    template <class F>
+    void forEach(std::size_t a, F&& f) const {
+        for (std::size_t k = start_[a], end = start_[a + 1]; k < end; ++k) f(static_cast<std::size_t>(b_[k]));
+    }
+
+    //- Call f(b) for every particle binned within one cell of point p: every
+    //  particle within the current support of p while the list is valid.
+    template <class F>
+    void forEachNear(const Vector<dim>& p, F&& f) const {
+        cells_.forEachCandidateNear(p, f);
+    }
+
+    std::size_t size(std::size_t a) const { return start_[a + 1] - start_[a]; }
+    std::size_t entries() const { return b_.size(); }
+    double radius() const { return radius_; }
+    long builds() const { return builds_; }
+    //- Bytes held per particle (list, offsets, cells, positions at the build).
+    double bytesPerParticle() const {
+        const double n = std::max<double>(1, static_cast<double>(start_.size() - 1));
+        return (b_.capacity() * sizeof(std::uint32_t) + start_.capacity() * sizeof(std::size_t) +
+                xBuild_.capacity() * sizeof(Vector<dim>)) / n + 2 * sizeof(std::size_t);
+    }
+
+private:
+    //- Two passes over the cells (count, then fill): the same list for any thread count.
+    void list(const ParticleSet<dim>& P) {
+        const std::size_t n = P.size();
+        if (n > std::numeric_limits<std::uint32_t>::max()) fatalCode("neighbour list: more than 2^32 particles");
+        const double R2 = radius_ * radius_;
+        start_.assign(n + 1, 0);
+        auto listed = [&](std::size_t a, std::size_t b) {
+            return !(P.type[a] != fluid && P.type[b] != fluid) && (P.x[a] - P.x[b]).squaredNorm() < R2;
+        };
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) {
+            std::size_t count = 0;
+            cells_.forEachCandidate(a, [&](std::size_t b) { count += listed(a, b); });
+            start_[a + 1] = count;
+        }
+        for (std::size_t a = 0; a < n; ++a) start_[a + 1] += start_[a];
+        b_.resize(start_[n]);
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) {
+            std::size_t k = start_[a];
+            cells_.forEachCandidate(a, [&](std::size_t b) {
+                if (listed(a, b)) b_[k++] = static_cast<std::uint32_t>(b);
+            });
+        }
+        xBuild_ = P.x;
+        ++builds_;
+    }
+
+    double skin_;
+    double radius_ = 0;
+    long builds_ = 0;
+    CellList<dim> cells_;
+    std::vector<std::size_t> order_;
+    std::vector<std::size_t> start_{0};   // CSR offsets into b_
+    std::vector<std::uint32_t> b_;        // neighbours, per particle in cell order
+    std::vector<Vector<dim>> xBuild_;     // positions at the build
+};
+
+}  // namespace msph

@@ -1,0 +1,78 @@
+// The neighbour list during a violent run: a 2D dam break (a column 0.2 m x
+// 0.4 m released into a 0.6 m tank, dx = 1 cm) runs through its impact on the
+// far wall. Every 5 steps, every pair within the current kernel support (the
+// largest h, variable h) that a pass uses (not boundary-boundary) is checked,
+// by brute force over all pairs, to be in the list the solver's passes read.
+// The list must also be reused: fewer builds than steps.
+#include "../core/TestFiles.hpp"
+#include "SphSolver.hpp"
+#include "core/Libraries.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+
+using namespace msph;
+
+namespace {
+
+const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\n";
+
+void neighboursDuringDamBreak(const std::string& scheme) {
+    test::TempDir dir;
+    dir.write("system/controlDict", std::string(header) +
+                                        "libs (msphKernels msphTurbulence msphBoundaries);\n"
+                                        "endTime 0.25;\nwriteInterval 0.1;\nlogInterval 100000;\n");
+    dir.write("system/blockParticlesDict", std::string(header) +
+                                               "dimension 2;\ndx 0.01;\n"
+                                               "fluid { water { type box; min (0 0); max (0.2 0.4); } }\n"
+                                               "walls { tank { type box; min (0 0); max (0.6 0.6); layers 2; open (yMax); } }\n");
+    dir.write("system/msphSchemes", std::string(header) + "kernel cubicSpline;\nsmoothingLength { hdx 1.3; variable true; }\n"
+                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type dynamic; }\n"
+                                                          "timeScheme " + scheme + ";\n");
+    dir.write("constant/physicalProperties", std::string(header) +
+                                                 "rho0 1000;\ng (0 -9.81);\nequationOfState { type tait; c0 20; }\n");
+    dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.1; }\n");
+    const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+
+    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
+    loadLibraries(controlDict);
+    SphSolver<2> solver(dir.path(), controlDict);
+    long checked = 0, pairs = 0, builds = 0;
+    double maxSpeed = 0;
+    solver.onStep = [&](const SolverView<2>& v) {
+        builds = v.neighbours.builds();
+        const auto& P = v.particles;
+        for (std::size_t a = 0; a < P.size(); ++a) maxSpeed = std::max(maxSpeed, P.u[a].norm());
+        if (v.step % 5) return;
+        double hMax = 0;
+        for (std::size_t a = 0; a < P.size(); ++a) hMax = std::max(hMax, v.settings.smoothingLength(P.rho[a]));
+        const double support2 = std::pow(v.settings.support * hMax, 2);
+        for (std::size_t a = 0; a < P.size(); ++a) {
+            std::set<std::size_t> listed;
+            v.neighbours.forEach(a, [&](std::size_t b) { listed.insert(b); });
+            for (std::size_t b = 0; b < P.size(); ++b) {
+                if (P.type[a] != fluid && P.type[b] != fluid) continue;
+                if ((P.x[a] - P.x[b]).squaredNorm() >= support2) continue;
+                ++pairs;
+                ASSERT_TRUE(listed.count(b)) << "step " << v.step << ": pair (" << P.id[a] << ", " << P.id[b]
+                                             << ") within the support is not listed";
+            }
+        }
+        ++checked;
+    };
+    solver.run();
+    std::printf("%s: %ld steps, %ld builds of the neighbour list, %ld pairs checked in %ld states, top speed %.2f m/s\n",
+                scheme.c_str(), solver.steps(), builds, pairs, checked, maxSpeed);
+    EXPECT_GT(checked, 50);
+    EXPECT_GT(maxSpeed, 2.0) << "the run must be violent";
+    EXPECT_GT(builds, 5);
+    EXPECT_LT(builds, solver.steps() / 2) << "the list must outlive several steps";
+}
+
+}  // namespace
+
+TEST(NeighbourList, NoPairMissedDuringADamBreakPredictorCorrector) { neighboursDuringDamBreak("predictorCorrector"); }
+TEST(NeighbourList, NoPairMissedDuringADamBreakVelocityVerlet) { neighboursDuringDamBreak("velocityVerlet"); }
