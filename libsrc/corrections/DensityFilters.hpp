@@ -36,7 +36,7 @@ public:
             rho_[a] = P.rho[a];
             if (P.type[a] != fluid) continue;
             const double invh_a = 1 / h_[a];
-            MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+            SymmetricMoments<dim> A;
             MomentVector<dim> r = MomentVector<dim>::Zero();
             double sumVW = 0, sumMW = 0;
             neighbours.forEach(a, [&](std::size_t b) {
@@ -48,7 +48,7 @@ public:
                 const double V_b = P.m[b] / P.rho[b];
                 if constexpr (Completeness) {
                     const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
-                    A.noalias() += (V_b * W) * p * p.transpose();
+                    A.addOuter(V_b * W, p);
                     r += (P.m[b] * W) * p;
                 } else {
                     sumVW += V_b * W;
@@ -56,9 +56,9 @@ public:
                 }
             });
             if constexpr (Completeness) {
-                MomentMatrix<dim> C;
+                SymmetricMoments<dim> C;
                 fallbacks += !invertMoments<dim>(A, C, s_.minReciprocalCondition);
-                rho_[a] = C.col(0).dot(r);  // the fallback C gives r_0 / A_00: Shepard
+                rho_[a] = C.col0().dot(r);  // the fallback C gives r_0 / A_00: Shepard
             } else {
                 rho_[a] = sumMW / sumVW;
             }

@@ -18,6 +18,8 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
 namespace msph {
 
 template <int dim>
@@ -35,20 +37,86 @@ inline MomentVector<dim> momentVector(const Vector<dim>& x_ab, double invh) {
     return p;
 }
 
-//- C = A^-1, or the Shepard fallback where the reciprocal condition number
-//  of A is below minRcond; returns true when corrected.
+//- A symmetric (d+1) x (d+1) matrix stored as its upper triangle, row by
+//  row: the moment matrices A_a and their inverses C_a (10 numbers in 3D, not 16).
 template <int dim>
-inline bool invertMoments(const MomentMatrix<dim>& A, MomentMatrix<dim>& C, double minRcond) {
+struct SymmetricMoments {
+    static constexpr int n = dim + 1, size = n * (n + 1) / 2;
+    Eigen::Matrix<double, size, 1> v = Eigen::Matrix<double, size, 1>::Zero();
+
+    //- Upper-triangle index of (i, j), i <= j.
+    static constexpr int index(int i, int j) { return i * n - i * (i - 1) / 2 + (j - i); }
+    double operator()(int i, int j) const { return i <= j ? v[index(i, j)] : v[index(j, i)]; }
+
+    //- A += w p p^T
+    void addOuter(double w, const MomentVector<dim>& p) {
+        int k = 0;
+        for (int i = 0; i < n; ++i) {
+            const double wp = w * p[i];
+            for (int j = i; j < n; ++j) v[k++] += wp * p[j];
+        }
+    }
+    //- C p
+    MomentVector<dim> times(const MomentVector<dim>& p) const {
+        MomentVector<dim> y;
+        for (int i = 0; i < n; ++i) {
+            double s = 0;
+            for (int j = 0; j < n; ++j) s += (*this)(i, j) * p[j];
+            y[i] = s;
+        }
+        return y;
+    }
+    //- The first column (= row): C e0.
+    MomentVector<dim> col0() const { return v.template head<n>(); }
+    MomentMatrix<dim> full() const {
+        MomentMatrix<dim> M;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) M(i, j) = (*this)(i, j);
+        return M;
+    }
+    void setFull(const MomentMatrix<dim>& M) {
+        for (int i = 0; i < n; ++i)
+            for (int j = i; j < n; ++j) v[index(i, j)] = 0.5 * (M(i, j) + M(j, i));
+    }
+};
+
+//- Whether the reciprocal condition number lambda_min / lambda_max of the
+//  symmetric A is at least minRcond, by its eigenvalues.
+template <int dim>
+inline bool wellConditioned(const MomentMatrix<dim>& A, double minRcond) {
     Eigen::SelfAdjointEigenSolver<MomentMatrix<dim>> eig;
     if constexpr (dim == 2) eig.computeDirect(A, Eigen::EigenvaluesOnly);
     else eig.compute(A, Eigen::EigenvaluesOnly);
     const auto& lambda = eig.eigenvalues();  // ascending
-    if (eig.info() == Eigen::Success && lambda[dim] > 0 && lambda[0] >= minRcond * lambda[dim]) {
-        C = A.ldlt().solve(MomentMatrix<dim>::Identity());
+    return eig.info() == Eigen::Success && lambda[dim] > 0 && lambda[0] >= minRcond * lambda[dim];
+}
+
+//- C = A^-1, or the Shepard fallback where the reciprocal condition number
+//  of A is below minRcond; returns true when corrected.
+//  The inverse is Eigen's closed form (cofactors) for 3 x 3 and 4 x 4. The
+//  decision is that of the eigenvalue test, without solving for eigenvalues
+//  where it is certain: with Frobenius norms, r_F = 1 / (|A|_F |C|_F) bounds
+//  the reciprocal condition number r = 1 / (|A|_2 |C|_2) as r_F <= r <= n r_F
+//  (|M|_2 <= |M|_F <= sqrt(n) |M|_2), so r_F >= minRcond corrects and
+//  n r_F < minRcond falls back; only in between do the eigenvalues decide.
+template <int dim>
+inline bool invertMoments(const SymmetricMoments<dim>& A, SymmetricMoments<dim>& C, double minRcond) {
+    constexpr int n = dim + 1;
+    const MomentMatrix<dim> Af = A.full();
+    const double det = Af.determinant();
+    const MomentMatrix<dim> inv = Af.inverse();  // adjugate / det: finite wherever det != 0
+    const double rF = 1 / (Af.norm() * inv.norm());
+    const bool bounded = det > 0 && std::isfinite(rF);
+    bool ok;
+    if (bounded && rF >= minRcond) ok = true;
+    else if (bounded && n * rF < minRcond) ok = false;
+    else ok = wellConditioned<dim>(Af, minRcond) && det > 0;
+    if (ok) {
+        C.setFull(inv);
         return true;
     }
-    C.setZero();
-    C(0, 0) = A(0, 0) > 0 ? 1 / A(0, 0) : 0;
+    C.v.setZero();
+    C.v[0] = A.v[0] > 0 ? 1 / A.v[0] : 0;
     return false;
 }
 

@@ -4,6 +4,7 @@
 //   system/msphSchemes:  kernel cubicSpline;
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 namespace msph {
@@ -14,23 +15,16 @@ struct CubicSpline {
     static constexpr double support = 2.0;
     static constexpr double sigma = dim == 2 ? 10.0 / (7.0 * std::numbers::pi) : 1.0 / std::numbers::pi;
 
-    //- W h^dim / sigma
+    //- W h^dim / sigma, branch-free: (2 - q)_+^3 / 4 - (1 - q)_+^3, which is
+    //  1 - 3/2 q^2 + 3/4 q^3 for q < 1
     static double f(double q) {
-        if (q < 1) return 1 - 1.5 * q * q + 0.75 * q * q * q;
-        if (q < 2) {
-            const double s = 2 - q;
-            return 0.25 * s * s * s;
-        }
-        return 0;
+        const double s = std::max(2 - q, 0.0), t = std::max(1 - q, 0.0);
+        return 0.25 * s * s * s - t * t * t;
     }
-    //- d f / d q
+    //- d f / d q = -3/4 (2 - q)_+^2 + 3 (1 - q)_+^2
     static double df(double q) {
-        if (q < 1) return -3 * q + 2.25 * q * q;
-        if (q < 2) {
-            const double s = 2 - q;
-            return -0.75 * s * s;
-        }
-        return 0;
+        const double s = std::max(2 - q, 0.0), t = std::max(1 - q, 0.0);
+        return 3 * t * t - 0.75 * s * s;
     }
 };
 

@@ -4,6 +4,7 @@
 //   system/msphSchemes:  kernel quinticSpline;
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 namespace msph {
@@ -14,20 +15,22 @@ struct QuinticSpline {
     static constexpr double support = 3.0;
     static constexpr double sigma = dim == 2 ? 7.0 / (478.0 * std::numbers::pi) : 1.0 / (120.0 * std::numbers::pi);
 
+    // branch-free: each (k - q)_+ vanishes beyond k
     static double f(double q) {
-        double w = 0;
-        if (q < 3) { const double s = 3 - q, s2 = s * s; w += s2 * s2 * s; }
-        if (q < 2) { const double s = 2 - q, s2 = s * s; w -= 6 * s2 * s2 * s; }
-        if (q < 1) { const double s = 1 - q, s2 = s * s; w += 15 * s2 * s2 * s; }
-        return w;
+        const double s3 = std::max(3 - q, 0.0), s2 = std::max(2 - q, 0.0), s1 = std::max(1 - q, 0.0);
+        return p5(s3) - 6 * p5(s2) + 15 * p5(s1);
     }
     static double df(double q) {
-        double w = 0;
-        if (q < 3) { const double s = 3 - q, s2 = s * s; w -= 5 * s2 * s2; }
-        if (q < 2) { const double s = 2 - q, s2 = s * s; w += 30 * s2 * s2; }
-        if (q < 1) { const double s = 1 - q, s2 = s * s; w -= 75 * s2 * s2; }
-        return w;
+        const double s3 = std::max(3 - q, 0.0), s2 = std::max(2 - q, 0.0), s1 = std::max(1 - q, 0.0);
+        return -5 * p4(s3) + 30 * p4(s2) - 75 * p4(s1);
     }
+
+private:
+    static double p4(double s) {
+        const double s2 = s * s;
+        return s2 * s2;
+    }
+    static double p5(double s) { return p4(s) * s; }
 };
 
 }  // namespace msph

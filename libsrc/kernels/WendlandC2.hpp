@@ -3,6 +3,7 @@
 //   system/msphSchemes:  kernel wendlandC2;
 #pragma once
 
+#include <algorithm>
 #include <numbers>
 
 namespace msph {
@@ -13,14 +14,13 @@ struct WendlandC2 {
     static constexpr double support = 2.0;
     static constexpr double sigma = dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi);
 
+    // branch-free: (1 - q/2)_+ vanishes beyond the support
     static double f(double q) {
-        if (q >= 2) return 0;
-        const double s = 1 - 0.5 * q, s2 = s * s;
+        const double s = std::max(1 - 0.5 * q, 0.0), s2 = s * s;
         return s2 * s2 * (2 * q + 1);
     }
     static double df(double q) {
-        if (q >= 2) return 0;
-        const double s = 1 - 0.5 * q;
+        const double s = std::max(1 - 0.5 * q, 0.0);
         return -5 * q * s * s * s;
     }
 };

@@ -28,7 +28,7 @@ struct ArtificialViscosity {
     double nu() const { return 0; }
 
     template <int dim>
-    Vector<dim> acceleration(const PairTerms<dim>& t) const {
+    MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
         const double ux_ab = t.u_ab.dot(t.x_ab);
         if (ux_ab >= 0) return Vector<dim>::Zero();
         const double mu_ab = t.h * ux_ab / (t.r2 + t.eta2);

@@ -60,7 +60,7 @@ struct LaminarSPS {
     }
 
     template <int dim>
-    Vector<dim> acceleration(const PairTerms<dim>& t) const {
+    MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
         return laminar.acceleration(t) + t.m_b * ((*t.T_a / t.rho_a + *t.T_b / t.rho_b) * t.G_ab);
     }
 };

@@ -28,7 +28,7 @@ struct LaminarViscosity {
     double nu() const { return nu0; }
 
     template <int dim>
-    Vector<dim> acceleration(const PairTerms<dim>& t) const {
+    MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
         return (t.m_b * 4 * nu0 * t.x_ab.dot(t.G_ab) / ((t.rho_a + t.rho_b) * (t.r2 + t.eta2))) * t.u_ab;
     }
 };

@@ -93,7 +93,7 @@ private:
             }
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
             const double rho_a = P.rho[a], invh_a = 1 / h_[a];
-            MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+            SymmetricMoments<dim> A;
             Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Tensor<dim> gradU = Tensor<dim>::Zero();
@@ -101,7 +101,7 @@ private:
             // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
             // (without the correction, or where it falls back).
             auto plainVelocityGradient = [&] {
-                in.neighbours.forEach(a, [&](std::size_t b) {
+                in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
                     const Vector<dim> x_ab = x_a - P.x[b];
                     const double r2 = x_ab.squaredNorm();
                     const auto k = kernelFor<VarH>(a, b, k0);
@@ -112,7 +112,7 @@ private:
             };
 
             if constexpr (Corrected) {
-                in.neighbours.forEach(a, [&](std::size_t b) {
+                in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
                     const Vector<dim> x_ab = x_a - P.x[b];
                     const double r2 = x_ab.squaredNorm();
                     const auto k = kernelFor<VarH>(a, b, k0);
@@ -120,7 +120,7 @@ private:
                     const double W = k.W(std::sqrt(r2) * k.invh), V_b = P.m[b] / P.rho[b];
                     const Vector<dim> u_ba = P.u[b] - u_a;
                     const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
-                    A.noalias() += (V_b * W) * p * p.transpose();
+                    A.addOuter(V_b * W, p);
                     if constexpr (Viscosity::needsStress) N.noalias() += (V_b * W) * p * u_ba.transpose();
                     if (P.type[b] == fluid) M.noalias() += (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p * u_ba.transpose();
                 });
@@ -128,10 +128,10 @@ private:
                 corrected_[a] = ok;
                 fallbacks += !ok;
                 if constexpr (Viscosity::needsStress) {
-                    if (ok) gradU = (C_[a] * N).template bottomRows<dim>().transpose() * invh_a;
+                    if (ok) gradU = (C_[a].full() * N).template bottomRows<dim>().transpose() * invh_a;
                     else plainVelocityGradient();
                 }
-                Uc_[a] = u_a + s_.xsphEpsilon * (M.transpose() * C_[a].col(0));
+                Uc_[a] = u_a + s_.xsphEpsilon * (M.transpose() * C_[a].col0());
             } else {
                 plainVelocityGradient();
             }
@@ -150,7 +150,7 @@ private:
         if constexpr (Corrected) {
             if (corrected_[a]) {
                 const double invh = 1 / h_[a];
-                return (W * invh) * (C_[a] * momentVector<dim>(x_ab, invh)).template tail<dim>();
+                return (W * invh) * C_[a].times(momentVector<dim>(x_ab, invh)).template tail<dim>();
             }
         }
         return plain();
@@ -188,7 +188,7 @@ private:
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
 
-            in.neighbours.forEach(a, [&](std::size_t b) {
+            in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
                 // Fixed boundary particles only integrate continuity, and
                 // boundary-boundary pairs have u_ab = 0. The self term b = a
                 // vanishes with the plain gradient but not with the corrected
@@ -263,7 +263,7 @@ private:
     SphSettings<dim> s_;
     Viscosity viscosity_;
     std::vector<double> h_;
-    std::vector<MomentMatrix<dim>> C_;
+    std::vector<SymmetricMoments<dim>> C_;
     std::vector<std::uint8_t> corrected_;
     std::vector<Vector<dim>> Uc_;
     std::vector<Tensor<dim>> T_;

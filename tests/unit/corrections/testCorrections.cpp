@@ -2,6 +2,7 @@
 // the density filters (Eq. 31) and the SPS closure (Eqs. 12-13), each
 // through the compiled passes the solver runs.
 #include "PassFixture.hpp"
+#include "corrections/MomentMatrix.hpp"
 #include "turbulence/LaminarSPS.hpp"
 
 #include <gtest/gtest.h>
@@ -230,3 +231,51 @@ TEST(WallViscosity, FreeSlipWallsExertNoViscousForce) {
         else EXPECT_LT(braking, -1.0);
     }
 }
+
+// The closed-form inverse of the moment matrices: the same Shepard fall-back
+// decisions as the eigenvalue test for random symmetric positive matrices
+// whose reciprocal condition number spans 1e-6 to 1 (and sits within 1e-9 of
+// the threshold for a third of them), and the inverse of LDLT to 1e-12 times
+// the condition number.
+namespace {
+
+template <int dim>
+void closedFormInverse() {
+    constexpr int n = dim + 1;
+    const double threshold = 1e-3;
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> u(0, 1);
+    int corrected = 0, fallbacks = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const MomentMatrix<dim> Q = MomentMatrix<dim>::NullaryExpr([&](Eigen::Index, Eigen::Index) { return u(gen) - 0.5; })
+                                        .householderQr()
+                                        .householderQ();
+        const double rcond = trial % 3 == 0 ? threshold * (1 + (u(gen) - 0.5) * 2e-9) : std::pow(10.0, -6 * u(gen));
+        MomentVector<dim> lambda;
+        for (int i = 0; i < n; ++i) lambda[i] = rcond + (1 - rcond) * u(gen);
+        lambda[0] = rcond;
+        lambda[n - 1] = 1;
+        const double scale = std::pow(10.0, 4 * u(gen) - 2);
+        const MomentMatrix<dim> Afull = scale * Q * lambda.asDiagonal() * Q.transpose();
+        SymmetricMoments<dim> A, C;
+        A.setFull(Afull);
+        const bool ok = invertMoments<dim>(A, C, threshold);
+        ASSERT_EQ(ok, wellConditioned<dim>(A.full(), threshold)) << "rcond " << rcond;
+        if (ok) {
+            const MomentMatrix<dim> ref = A.full().ldlt().solve(MomentMatrix<dim>::Identity());
+            EXPECT_LT((C.full() - ref).norm(), 1e-12 / rcond * ref.norm()) << "rcond " << rcond;
+            ++corrected;
+        } else {
+            EXPECT_EQ(C.full()(0, 0), 1 / A(0, 0));
+            EXPECT_EQ(C.full().norm(), std::abs(C(0, 0)));
+            ++fallbacks;
+        }
+    }
+    EXPECT_GT(corrected, 5000);
+    EXPECT_GT(fallbacks, 5000);
+}
+
+}  // namespace
+
+TEST(CompletenessCorrection, ClosedFormInverseDecidesAsTheEigenvalues2D) { closedFormInverse<2>(); }
+TEST(CompletenessCorrection, ClosedFormInverseDecidesAsTheEigenvalues3D) { closedFormInverse<3>(); }
