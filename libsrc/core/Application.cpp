@@ -3,12 +3,21 @@
 #include "core/Error.hpp"
 #include "core/Libraries.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <iostream>
 
 namespace msph {
+
+void Application::tuneOpenMP(char** argv) {
+    if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+    setenv("GOMP_SPINCOUNT", "1000", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: go on with the runtime's defaults
+}
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;

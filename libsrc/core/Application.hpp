@@ -53,6 +53,14 @@ public:
 
     const std::string& name() const { return name_; }
 
+    //- GCC's OpenMP spins up to 300000 times at every barrier before it
+    //  sleeps: on a machine busy with other work two threads then run a small
+    //  case 4x slower than one (measured: README, Speed). Unless the user set
+    //  OMP_WAIT_POLICY or GOMP_SPINCOUNT, re-executes the program with
+    //  GOMP_SPINCOUNT=1000 (read only when the OpenMP runtime loads), which
+    //  keeps the idle speed. Call first thing in main.
+    static void tuneOpenMP(char** argv);
+
 private:
     std::string name_, synopsis_;
     boost::program_options::options_description extra_{"Options"};

@@ -100,6 +100,8 @@ public:
     virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out) = 0;
     //- Whether it builds moment matrices (and so can fall back to Shepard).
     virtual bool usesMomentMatrices() const { return false; }
+    //- What it keeps per particle between its passes (h, C_a, U, stress) [bytes].
+    virtual std::size_t bytesPerParticle() const { return 0; }
 
     using Factory =
         std::function<std::unique_ptr<InteractionPass>(const SphSettings<dim>&, const Dictionary& turbulence)>;

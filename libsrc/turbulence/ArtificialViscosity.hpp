@@ -31,8 +31,8 @@ struct ArtificialViscosity {
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
         const double ux_ab = t.u_ab.dot(t.x_ab);
         if (ux_ab >= 0) return Vector<dim>::Zero();
-        const double mu_ab = t.h * ux_ab / (t.r2 + t.eta2);
-        const double Pi_ab = -alpha * 0.5 * (t.c_a + t.c_b) * mu_ab / (0.5 * (t.rho_a + t.rho_b));
+        const double mu_ab = t.h * ux_ab * t.invR2eta2;
+        const double Pi_ab = -alpha * (t.c_a + t.c_b) * mu_ab * t.invRhoSum;  // c_ab / rho_ab = (c_a + c_b) / (rho_a + rho_b)
         return -t.m_b * Pi_ab * t.G_ab;
     }
 };

@@ -6,7 +6,7 @@
 //   S_ij = (d_j u_i + d_i u_j)/2,  |S| = sqrt(2 S_ij S_ij)
 //   nu_t = (Cs Delta)^2 |S|
 //   T_ij = tau_ij/rho = 2 nu_t (S_ij - S_kk delta_ij/3) - (2/3) CI Delta^2 |S|^2 delta_ij
-//   du_a/dt += laminar term + sum_b m_b (T_a/rho_a + T_b/rho_b) . G_ab
+//   du_a/dt += laminar term + sum_b m_b (T_a/rho_a + T_b/rho_b) . G_ab   (T = tau/rho)
 //
 // The paper's "-1/2" in S and its lost |S|^2 on the CI term are slips. The
 // velocity gradient comes from the raw velocity u in every method; T = 0 on
@@ -61,7 +61,7 @@ struct LaminarSPS {
 
     template <int dim>
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
-        return laminar.acceleration(t) + t.m_b * ((*t.T_a / t.rho_a + *t.T_b / t.rho_b) * t.G_ab);
+        return laminar.acceleration(t) + t.m_b * ((*t.T_a + *t.T_b) * t.G_ab);  // the pass's T_a = (tau/rho)_a / rho_a
     }
 };
 

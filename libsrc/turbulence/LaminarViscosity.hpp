@@ -29,7 +29,7 @@ struct LaminarViscosity {
 
     template <int dim>
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
-        return (t.m_b * 4 * nu0 * t.x_ab.dot(t.G_ab) / ((t.rho_a + t.rho_b) * (t.r2 + t.eta2))) * t.u_ab;
+        return (t.m_b * 4 * nu0 * t.x_ab.dot(t.G_ab) * t.invRhoSum * t.invR2eta2) * t.u_ab;
     }
 };
 

@@ -6,7 +6,7 @@
 //   A_a = sum V_b W p p^T,  N_a = sum V_b W p u_ba^T,  M_a = sum_(b fluid) (m_b/rho_ab) W p u_ba^T
 //   C_a = A_a^-1,  grad u_a = [C_a N_a]_{1..d}/h  (plain: sum V_b u_ba (x) grad_a W_ab)
 //   U_a = u_a + epsilon M_a^T C_a e0          (XSPH with W^m, Eq. 23)
-//   T_a = SPS stress from grad u_a (raw u)
+//   T_a = SPS stress tau_a / rho_a^2 from grad u_a (raw u)
 // Fused pass, for every a:
 //   continuity (Eq. 8)   d rho_a/dt = sum_b m_b u_ab . G_ab      a fluid and boundary, b all
 //   momentum   (Eq. 9)   du_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) G_ab      (consistent)
@@ -43,8 +43,15 @@ public:
     void compute(const PassInput<dim>& in, PassOutput<dim>& out) override {
         const std::size_t n = in.particles.size();
         h_.resize(n);
+        invh_.resize(n);
+        pByRho2_.resize(n);
 #pragma omp parallel for schedule(static)
-        for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(in.particles.rho[a]);
+        for (std::size_t a = 0; a < n; ++a) {
+            const double rho_a = in.particles.rho[a];
+            h_[a] = s_.smoothingLength(rho_a);
+            invh_[a] = 1 / h_[a];
+            pByRho2_[a] = in.p[a] / (rho_a * rho_a);
+        }
         if constexpr (Corrected) {
             C_.resize(n);
             corrected_.resize(n);
@@ -56,6 +63,10 @@ public:
     }
 
     bool usesMomentMatrices() const override { return Corrected; }
+    std::size_t bytesPerParticle() const override {
+        return sizeof(double) + (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : 0) +
+               (Viscosity::needsStress ? sizeof(Tensor<dim>) : 0);
+    }
 
 private:
     static constexpr bool needsGather = Corrected || Viscosity::needsStress;
@@ -92,7 +103,7 @@ private:
                 continue;
             }
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
-            const double rho_a = P.rho[a], invh_a = 1 / h_[a];
+            const double rho_a = P.rho[a], invh_a = invh_[a];
             SymmetricMoments<dim> A;
             Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
@@ -136,7 +147,7 @@ private:
                 plainVelocityGradient();
             }
             if constexpr (Viscosity::needsStress) {
-                T_[a] = viscosity_.stress(gradU);
+                T_[a] = (1 / rho_a) * viscosity_.stress(gradU);  // stress() is tau / rho: the pair term uses tau / rho^2
                 maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
             }
         }
@@ -149,7 +160,7 @@ private:
     Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Plain& plain) const {
         if constexpr (Corrected) {
             if (corrected_[a]) {
-                const double invh = 1 / h_[a];
+                const double invh = invh_[a];
                 return (W * invh) * C_[a].times(momentVector<dim>(x_ab, invh)).template tail<dim>();
             }
         }
@@ -184,7 +195,7 @@ private:
             const Vector<dim>& x_a = P.x[a];
             const Vector<dim> u_a = velocity(P, a);
             const double rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], V_a = P.m[a] / rho_a;
-            const double Prho_a = p_a / (rho_a * rho_a);
+            const double Prho_a = pByRho2_[a];
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
 
@@ -208,21 +219,21 @@ private:
                 const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain();
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];
-                const double eta2 = VarH ? 0.01 * k.h * k.h : eta2_0;
+                const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
                 drho += m_b * u_ab.dot(G_ab);
-                sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) / (r2 + eta2)));
+                sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) * invR2eta2));
                 if (!fluidA) return;
                 if constexpr (Diffusion)
                     if (P.type[b] == fluid && r2 > 0)  // x_ab . grad_a W_ab = r dW/dr
                         drho += diffusion * k.h * (m_b / rho_b) * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) *
-                                r * k.dWdr(q) / (r2 + eta2);
+                                r * k.dWdr(q) * invR2eta2;
 
                 if (conservative) {
                     auto minusPlain = [&]() -> Vector<dim> { return -plain(); };
                     const Vector<dim> G_ba = P.type[b] == fluid ? gradient(b, -x_ab, W, minusPlain) : minusPlain();
                     acc -= (V_a * m_b / rho_b / P.m[a]) * (p_a * G_ab - in.p[b] * G_ba);
                 } else {
-                    acc -= m_b * (Prho_a + in.p[b] / (rho_b * rho_b)) * G_ab;
+                    acc -= m_b * (Prho_a + pByRho2_[b]) * G_ab;
                 }
                 if (freeSlip && P.type[b] != fluid) return;  // walls exert no viscous force
                 const Tensor<dim>* T_b = &zero;
@@ -231,10 +242,11 @@ private:
                     T_a = &T_[a];
                     T_b = &T_[b];
                 }
+                const double invRhoSum = 1 / (rho_a + rho_b);
                 acc += viscosity_.acceleration(
-                    PairTerms<dim>{m_b, rho_a, rho_b, c_a, in.c[b], r2, k.h, eta2, x_ab, u_ab, G_ab, T_a, T_b});
-                if constexpr (!Corrected)
-                    if (P.type[b] == fluid) xsph -= (m_b / (0.5 * (rho_a + rho_b)) * W) * (P.u[a] - P.u[b]);
+                    PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, T_a, T_b});
+                if constexpr (!Corrected)  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
+                    if (P.type[b] == fluid) xsph -= (2 * m_b * invRhoSum * W) * (P.u[a] - P.u[b]);
             });
 
             out.drhodt[a] = drho;
@@ -262,7 +274,7 @@ private:
 
     SphSettings<dim> s_;
     Viscosity viscosity_;
-    std::vector<double> h_;
+    std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a, p_a / rho_a^2
     std::vector<SymmetricMoments<dim>> C_;
     std::vector<std::uint8_t> corrected_;
     std::vector<Vector<dim>> Uc_;

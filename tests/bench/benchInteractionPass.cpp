@@ -1,13 +1,18 @@
-// Time per particle of one right-hand side (gather pass where needed, then the
-// fused pass: continuity, momentum, viscosity, XSPH) on a perturbed still-water block with walls,
-// 2D and 3D, cubic spline, h = 1.25 dx. A right-hand side of the
-// predictor-corrector is one such pass; a step is two.
+// The hot path, piece by piece, on a perturbed still-water block with walls
+// (cubic spline, h = 1.25 dx, 2 wall layers, 2D and 3D, about 1e4, 1e5 and
+// 1e6 fluid particles):
+//   pass:       one right-hand side (the gather pass where the method needs
+//               one, then the fused pass). A predictor-corrector or
+//               velocity-Verlet step is two right-hand sides. Counters: time
+//               per accepted pair (r < 2h; what a pass evaluates), pairs per
+//               particle, bytes per particle with their breakdown.
+//   neighbours: one sorted build of the neighbour list (cells, reorder, list).
+// Real time, median of 5 repetitions.
+#include "core/Libraries.hpp"
 #include "particles/ParticleGenerators.hpp"
 #include "particles/SphModels.hpp"
 
 #include <benchmark/benchmark.h>
-
-#include "core/Libraries.hpp"
 
 #include <random>
 
@@ -16,71 +21,113 @@ using namespace msph;
 namespace {
 
 template <int dim>
-void interactionPass(benchmark::State& state, const std::string& model, const std::string& correction) {
-    const int n = static_cast<int>(state.range(0));  // fluid particles along each axis
-    const double dx = 0.01;
+struct Block {
     SphSettings<dim> s;
-    s.dx = dx;
-    s.h = 1.25 * dx;
-    s.eta2 = 0.01 * s.h * s.h;
-    s.eos = TaitEquation(1000, 20);
-    s.g[dim - 1] = -9.81;
-    s.kernel = "cubicSpline";
-    s.conservativeMomentum = correction == "completeness";
-    s.minReciprocalCondition = 0.1;
-    const Dictionary turbulence = Dictionary::parse("model " + model + ";", "bench");
+    ParticleSet<dim> P;
+    NeighbourList<dim> neighbours;
+    std::vector<double> p, c, drho;
+    std::vector<Vector<dim>> dudt, U;
+
+    explicit Block(int n) {  // n fluid particles along each axis
+        const double dx = 0.01;
+        s.dx = dx;
+        s.h = 1.25 * dx;
+        s.eta2 = 0.01 * s.h * s.h;
+        s.eos = TaitEquation(1000, 20);
+        s.g[dim - 1] = -9.81;
+        s.kernel = "cubicSpline";
+        s.minReciprocalCondition = 1e-3;
+        const Vector<dim> lo = Vector<dim>::Zero(), hi = Vector<dim>::Constant(n * dx);
+        std::mt19937 gen(1);
+        std::uniform_real_distribution<double> jitter(-0.05 * dx, 0.05 * dx);
+        for (auto x : fillBox<dim>(lo, hi, dx)) {
+            for (int d = 0; d < dim; ++d) x[d] += jitter(gen);
+            P.add(x, Vector<dim>::Constant(jitter(gen) * 10), 1000 + jitter(gen) * 100, 1000 * std::pow(dx, dim), fluid);
+        }
+        std::array<bool, 2 * dim> open{};
+        open[2 * dim - 1] = true;
+        for (const auto& x : wallBox<dim>(lo, hi, dx, 2, WallLayout::lattice, open))
+            P.add(x, Vector<dim>::Zero(), 1000, 1000 * std::pow(dx, dim), boundary);
+        neighbours.setSkin(0.2 * s.h);
+        neighbours.buildSorted(P, 2 * s.h);
+        const std::size_t N = P.size();
+        p.resize(N);
+        c.resize(N);
+        for (std::size_t a = 0; a < N; ++a) {
+            p[a] = s.eos.pressure(P.rho[a]);
+            c[a] = s.eos.soundSpeed(P.rho[a]);
+        }
+        drho.resize(N);
+        dudt.resize(N);
+        U.resize(N);
+    }
+
+    //- Pairs a pass evaluates: listed and within the support.
+    double acceptedPairs() const {
+        double pairs = 0;
+        for (std::size_t a = 0; a < P.size(); ++a)
+            neighbours.forEach(a, [&](std::size_t b) { pairs += (P.x[a] - P.x[b]).squaredNorm() < 4 * s.h * s.h; });
+        return pairs;
+    }
+};
+
+template <int dim>
+void pass(benchmark::State& state, const std::string& model, const std::string& correction) {
+    Block<dim> block(static_cast<int>(state.range(0)));
+    block.s.conservativeMomentum = correction == "completeness";
     std::string error;
-    const auto* factory = loadLibrary("msphTurbulence", error) ? InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction) : nullptr;
+    const auto* factory = loadLibrary("msphTurbulence", error)
+                              ? InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction)
+                              : nullptr;
     if (!factory) {
         state.SkipWithError(("cannot load msphTurbulence: " + error).c_str());
         return;
     }
-    const auto pass = (*factory)(s, turbulence);
-
-    ParticleSet<dim> P;
-    Vector<dim> lo = Vector<dim>::Zero(), hi = Vector<dim>::Constant(n * dx);
-    std::mt19937 gen(1);
-    std::uniform_real_distribution<double> jitter(-0.05 * dx, 0.05 * dx);
-    for (auto x : fillBox<dim>(lo, hi, dx)) {
-        for (int d = 0; d < dim; ++d) x[d] += jitter(gen);
-        P.add(x, Vector<dim>::Constant(jitter(gen) * 10), 1000 + jitter(gen) * 100, 1000 * std::pow(dx, dim), fluid);
-    }
-    std::array<bool, 2 * dim> open{};
-    open[2 * dim - 1] = true;
-    for (const auto& x : wallBox<dim>(lo, hi, dx, 2, WallLayout::lattice, open))
-        P.add(x, Vector<dim>::Zero(), 1000, 1000 * std::pow(dx, dim), boundary);
-
-    NeighbourList<dim> neighbours(0.2 * s.h);
-    neighbours.buildSorted(P, 2 * s.h);
-    std::vector<double> p(P.size()), c(P.size()), drho(P.size());
-    for (std::size_t a = 0; a < P.size(); ++a) {
-        p[a] = s.eos.pressure(P.rho[a]);
-        c[a] = s.eos.soundSpeed(P.rho[a]);
-    }
-    std::vector<Vector<dim>> dudt(P.size()), U(P.size());
-    PassOutput<dim> out{drho, dudt, U};
+    const auto rhs = (*factory)(block.s, Dictionary::parse("model " + model + ";", "bench"));
+    PassOutput<dim> out{block.drho, block.dudt, block.U, {}, 0};
+    const PassInput<dim> in{block.P, block.p, block.c, block.neighbours};
     for (auto _ : state) {
-        pass->compute(PassInput<dim>{P, p, c, neighbours}, out);
-        benchmark::DoNotOptimize(drho.data());
+        rhs->compute(in, out);
+        benchmark::DoNotOptimize(block.drho.data());
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<long>(P.size()));
-    state.counters["particles"] = static_cast<double>(P.size());
+    const double n = static_cast<double>(block.P.size()), pairs = block.acceptedPairs();
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(n));
+    state.counters["particles"] = n;
+    state.counters["pairs/particle"] = pairs / n;
+    state.counters["per_pair"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);  // seconds
+    // per particle: x, u, rho, m, type, id; p and c; the rates drho/dt, du/dt, U; the step's copy of x, u,
+    // rho (the solver's, restored when a step fails). A velocity-Verlet step carries one more set of rates.
+    const double V = sizeof(Vector<dim>), D = sizeof(double);
+    const double stateBytes = (2 * V + 2 * D + sizeof(std::uint8_t) + sizeof(std::int64_t)) + 2 * D + (D + 2 * V) + (2 * V + D);
+    state.counters["B/particle"] = stateBytes + block.neighbours.bytesPerParticle() + rhs->bytesPerParticle();
+    state.counters["B_list"] = block.neighbours.bytesPerParticle();
+    state.counters["B_pass"] = static_cast<double>(rhs->bytesPerParticle());
+}
+
+template <int dim>
+void neighbours(benchmark::State& state) {
+    Block<dim> block(static_cast<int>(state.range(0)));
+    for (auto _ : state) block.neighbours.buildSorted(block.P, 2 * block.s.h);
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(block.P.size()));
+    state.counters["particles"] = static_cast<double>(block.P.size());
 }
 
 }  // namespace
 
-void pass2D(benchmark::State& state, const char* model, const char* correction) {
-    interactionPass<2>(state, model, correction);
-}
-void pass3D(benchmark::State& state, const char* model, const char* correction) {
-    interactionPass<3>(state, model, correction);
-}
+void pass2D(benchmark::State& state, const char* model, const char* correction) { pass<2>(state, model, correction); }
+void pass3D(benchmark::State& state, const char* model, const char* correction) { pass<3>(state, model, correction); }
 
 // SPH: artificial viscosity; SPH-T: laminar + SPS; mSPH-T-K: laminar + SPS with the
 // completeness correction (the gather pass and the fused pass), conservative form.
-BENCHMARK_CAPTURE(pass2D, SPH, "artificial", "none")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(pass2D, SPH_T, "laminarSPS", "none")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(pass2D, mSPH_T_K, "laminarSPS", "completeness")->Arg(50)->Arg(200)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(pass3D, SPH, "artificial", "none")->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(pass3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+#define MSPH_BENCH(name, ...) \
+    BENCHMARK_CAPTURE(name, __VA_ARGS__)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)
+MSPH_BENCH(pass2D, SPH, "artificial", "none")->Arg(100)->Arg(316)->Arg(1000);
+MSPH_BENCH(pass2D, SPH_T, "laminarSPS", "none")->Arg(100)->Arg(316)->Arg(1000);
+MSPH_BENCH(pass2D, mSPH_T_K, "laminarSPS", "completeness")->Arg(100)->Arg(316)->Arg(1000);
+MSPH_BENCH(pass3D, SPH, "artificial", "none")->Arg(22)->Arg(46)->Arg(100);
+MSPH_BENCH(pass3D, SPH_T, "laminarSPS", "none")->Arg(22)->Arg(46);
+MSPH_BENCH(pass3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(22)->Arg(46)->Arg(100);
+BENCHMARK_TEMPLATE(neighbours, 2)->Arg(100)->Arg(316)->Arg(1000)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(neighbours, 3)->Arg(22)->Arg(46)->Arg(100)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include "particles/ParticleIO.hpp"
 
 int main(int argc, char** argv) {
+    msph::Application::tuneOpenMP(argv);
     msph::Application app("msphFoam", "Weakly compressible SPH solver (mSPH): runs the case from its start time to endTime.");
     return app.run([&] {
         msph::Arguments args;
