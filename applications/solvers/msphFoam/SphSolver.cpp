@@ -269,8 +269,8 @@ void SphSolver<dim>::run() {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     const long steps = state_.step - stepStart;
-    std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s\n", steps, n, wall,
-                static_cast<double>(n) * steps / std::max(wall, 1e-9));
+    std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s, %ld neighbour-list builds\n",
+                steps, n, wall, static_cast<double>(n) * steps / std::max(wall, 1e-9), neighbours_.builds());
 }
 
 template class SphSolver<2>;
