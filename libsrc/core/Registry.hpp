@@ -10,6 +10,7 @@
 #include "core/Libraries.hpp"
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,29 @@ private:
     std::string family_;
     std::map<std::string, Factory> table_;
 };
+
+// The distinct values of one '/'-separated field of a table's keys.
+//- For tables keyed "<a>/<b>/..." (compiled variants).
+template <class Table>
+std::set<std::string> keyField(const Table& table, int field) {
+    std::set<std::string> values;
+    for (const std::string& key : table.names()) {
+        std::size_t start = 0;
+        for (int i = 0; i < field; ++i) start = key.find('/', start) + 1;
+        values.insert(key.substr(start, key.find('/', start) - start));
+    }
+    return values;
+}
+
+// Error unless `name` is among `valid`, listing them.
+inline void checkName(const Dictionary& dict, const Entry& where, const std::string& what, const std::string& plural,
+               const std::string& name, const std::set<std::string>& valid, const std::string& library) {
+    if (valid.count(name)) return;
+    std::string list = "Valid " + plural + " are:";
+    for (const auto& v : valid) list += " " + v;
+    if (valid.empty()) list += " (none: load " + library + " in system/controlDict libs)";
+    dict.fatal(where, "unknown " + what + " '" + name + "'\n" + list);
+}
 
 //- Registers at static-initialisation time of the library that defines it.
 template <class Factory>

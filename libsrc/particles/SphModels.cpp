@@ -1,7 +1,5 @@
 #include "particles/SphModels.hpp"
 
-#include <set>
-
 namespace msph {
 
 Registry<SmoothingKernel::Factory>& SmoothingKernel::table() {
@@ -13,59 +11,6 @@ std::unique_ptr<SmoothingKernel> SmoothingKernel::New(const Dictionary& schemes,
     return table().lookup(schemes, "kernel")(dim);
 }
 
-template <int dim>
-Registry<typename InteractionPass<dim>::Factory>& InteractionPass<dim>::table() {
-    static Registry<Factory> r("interaction passes");
-    return r;
-}
-
-namespace {
-
-// The distinct values of one '/'-separated field of a table's keys.
-template <class Table>
-std::set<std::string> keyField(const Table& table, int field) {
-    std::set<std::string> values;
-    for (const std::string& key : table.names()) {
-        std::size_t start = 0;
-        for (int i = 0; i < field; ++i) start = key.find('/', start) + 1;
-        values.insert(key.substr(start, key.find('/', start) - start));
-    }
-    return values;
-}
-
-// Error unless `name` is among `valid`, listing them.
-void checkName(const Dictionary& dict, const Entry& where, const std::string& what, const std::string& plural,
-               const std::string& name, const std::set<std::string>& valid, const std::string& library) {
-    if (valid.count(name)) return;
-    std::string list = "Valid " + plural + " are:";
-    for (const auto& v : valid) list += " " + v;
-    if (valid.empty()) list += " (none: load " + library + " in system/controlDict libs)";
-    dict.fatal(where, "unknown " + what + " '" + name + "'\n" + list);
-}
-
-}  // namespace
-
-template <int dim>
-std::unique_ptr<InteractionPass<dim>> InteractionPass<dim>::New(const SphSettings<dim>& settings,
-                                                                const Dictionary& schemes,
-                                                                const Dictionary& turbulence) {
-    // Check each name against its own list first, so the message says which
-    // one is wrong and what would be valid (the kernel: SmoothingKernel::New).
-    const std::string model = turbulence.get<std::string>("model");
-    checkName(turbulence, turbulence.entry("model"), "viscosity model", "viscosity models", model, keyField(table(), 1),
-              "msphTurbulence");
-    const std::string correction = schemes.getOrDefault<std::string>("kernelCorrection", "none");
-    if (schemes.found("kernelCorrection"))
-        checkName(schemes, schemes.entry("kernelCorrection"), "kernel correction", "kernel corrections", correction,
-                  keyField(table(), 2), "msphTurbulence");
-    const std::string key = settings.kernel + "/" + model + "/" + correction;
-    const Factory* f = table().find(key);
-    if (!f)
-        schemes.fatal(schemes.entry("kernel"), "no compiled interaction pass for kernel '" + settings.kernel +
-                                                   "', viscosity model '" + model + "' and kernel correction '" +
-                                                   correction + "'\n" + table().validList());
-    return (*f)(settings, turbulence);
-}
 
 template <int dim>
 Registry<typename DensityFilter<dim>::Factory>& DensityFilter<dim>::table() {
@@ -117,8 +62,6 @@ std::vector<std::unique_ptr<FunctionObject<dim>>> FunctionObject<dim>::New(const
     return functions;
 }
 
-template class InteractionPass<2>;
-template class InteractionPass<3>;
 template class DensityFilter<2>;
 template class DensityFilter<3>;
 template class BoundaryModel<2>;

@@ -1,3 +1,3 @@
 msph_library(msphTimeSchemes
   SOURCES TimeScheme.cpp PredictorCorrector.cpp VelocityVerlet.cpp RungeKutta4.cpp
-  LINK msphParticles OpenMP::OpenMP_CXX)
+  LINK msphInteraction OpenMP::OpenMP_CXX)

@@ -14,7 +14,8 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
-#include "particles/SphModels.hpp"
+#include "interaction/InteractionPass.hpp"
+#include "particles/ParticleSet.hpp"
 
 #include <functional>
 #include <memory>

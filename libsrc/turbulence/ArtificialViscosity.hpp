@@ -18,11 +18,7 @@ struct ArtificialViscosity {
     static constexpr bool needsStress = false;
     double alpha = 0.08;
 
-    ArtificialViscosity(const Dictionary& turbulence, double /*dx*/) {
-        const Dictionary& coeffs = turbulence.subDictOrEmpty("artificialCoeffs");
-        coeffs.checkKeys({"alpha"});
-        alpha = coeffs.getPositiveOrDefault("alpha", 0.08, true);
-    }
+    ArtificialViscosity(const Dictionary& turbulence, double /*dx*/);
 
     //- Its damping is bounded by the CFL condition's sigma term, not a viscous bound.
     double nu() const { return 0; }

@@ -1,1 +1,3 @@
-msph_library(msphTurbulence SOURCES Passes2D.cpp Passes3D.cpp LINK msphKernels OpenMP::OpenMP_CXX)
+# The viscosity models (artificial, laminar, laminar + SPS): their coefficients
+# here, their pair terms inline in the headers for the interaction passes.
+msph_library(msphTurbulence SOURCES Viscosity.cpp LINK msphParticles)

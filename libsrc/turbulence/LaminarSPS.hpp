@@ -31,13 +31,7 @@ struct LaminarSPS {
     LaminarViscosity laminar{1e-6};
     double Cs = 0.12, CI = 0.00066, Delta = 0;
 
-    LaminarSPS(const Dictionary& turbulence, double dx) : Delta(dx) {
-        const Dictionary& coeffs = turbulence.subDictOrEmpty("laminarSPSCoeffs");
-        coeffs.checkKeys({"nu", "Cs", "CI"});
-        laminar.nu0 = coeffs.getPositiveOrDefault("nu", 1e-6, true);
-        Cs = coeffs.getPositiveOrDefault("Cs", 0.12, true);
-        CI = coeffs.getPositiveOrDefault("CI", 0.00066, true);
-    }
+    LaminarSPS(const Dictionary& turbulence, double dx);
     LaminarSPS(double nu, double cs, double ci, double delta) : laminar(nu), Cs(cs), CI(ci), Delta(delta) {}
 
     double nu() const { return laminar.nu0; }

@@ -19,11 +19,7 @@ struct LaminarViscosity {
     static constexpr bool needsStress = false;
     double nu0 = 1e-6;
 
-    LaminarViscosity(const Dictionary& turbulence, double /*dx*/) {
-        const Dictionary& coeffs = turbulence.subDictOrEmpty("laminarCoeffs");
-        coeffs.checkKeys({"nu"});
-        nu0 = coeffs.getPositiveOrDefault("nu", 1e-6, true);
-    }
+    LaminarViscosity(const Dictionary& turbulence, double /*dx*/);
     explicit LaminarViscosity(double nu) : nu0(nu) {}
     double nu() const { return nu0; }
 

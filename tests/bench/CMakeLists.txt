@@ -2,5 +2,5 @@
 # never as tests.
 find_package(benchmark REQUIRED)
 add_executable(benchInteractionPass benchInteractionPass.cpp)
-target_link_libraries(benchInteractionPass PRIVATE msphTurbulence benchmark::benchmark)
+target_link_libraries(benchInteractionPass PRIVATE msphInteraction benchmark::benchmark)
 set_target_properties(benchInteractionPass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

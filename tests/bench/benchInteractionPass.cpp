@@ -8,8 +8,8 @@
 //               particle, bytes per particle with their breakdown.
 //   neighbours: one sorted build of the neighbour list (cells, reorder, list).
 // Real time, median of 5 repetitions.
-#include "core/Libraries.hpp"
 #include "particles/ParticleGenerators.hpp"
+#include "interaction/InteractionPass.hpp"
 #include "particles/SphModels.hpp"
 
 #include <benchmark/benchmark.h>
@@ -75,12 +75,9 @@ template <int dim>
 void pass(benchmark::State& state, const std::string& model, const std::string& correction) {
     Block<dim> block(static_cast<int>(state.range(0)));
     block.s.conservativeMomentum = correction == "completeness";
-    std::string error;
-    const auto* factory = loadLibrary("msphTurbulence", error)
-                              ? InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction)
-                              : nullptr;
+    const auto* factory = InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction);
     if (!factory) {
-        state.SkipWithError(("cannot load msphTurbulence: " + error).c_str());
+        state.SkipWithError("no such pass in msphInteraction");
         return;
     }
     const auto rhs = (*factory)(block.s, Dictionary::parse("model " + model + ";", "bench"));

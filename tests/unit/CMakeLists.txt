@@ -25,6 +25,6 @@ msph_unit_test(testSolver SOURCES solver/testStillWater.cpp solver/testRotatingP
 add_dependencies(testSolver msphKernels msphCorrections msphTurbulence msphBoundaries msphSampling)
 target_compile_definitions(testSolver PRIVATE MSPH_BIN_DIR="${MSPH_PLATFORM_DIR}/bin")
 add_dependencies(testSolver blockParticles)
-msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp LINK msphParticles msphTurbulence)
-add_dependencies(testCorrections msphTurbulence msphCorrections)
+msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp LINK msphInteraction)
+add_dependencies(testCorrections msphCorrections)
 msph_unit_test(testTimeSchemes SOURCES timeSchemes/testTimeSchemes.cpp LINK msphTimeSchemes)

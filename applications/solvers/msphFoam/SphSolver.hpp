@@ -12,6 +12,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Time.hpp"
 #include "particles/ParticleIO.hpp"
+#include "interaction/InteractionPass.hpp"
 #include "particles/SphModels.hpp"
 #include "timeSchemes/TimeScheme.hpp"
 

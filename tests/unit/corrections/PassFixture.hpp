@@ -4,6 +4,7 @@
 
 #include "core/Libraries.hpp"
 #include "particles/ParticleGenerators.hpp"
+#include "interaction/InteractionPass.hpp"
 #include "particles/SphModels.hpp"
 
 #include <gtest/gtest.h>
@@ -46,8 +47,6 @@ struct Patch {
 
     std::unique_ptr<InteractionPass<dim>> pass(const std::string& model, const std::string& correction,
                                                const std::string& coeffs = "") {
-        std::string error;
-        EXPECT_TRUE(loadLibrary("msphTurbulence", error)) << error;
         const Dictionary turbulence = Dictionary::parse("model " + model + ";\n" + coeffs, "turbulenceProperties");
         const auto* f = InteractionPass<dim>::table().find(s.kernel + "/" + model + "/" + correction);
         EXPECT_NE(f, nullptr);

@@ -10,7 +10,7 @@
 #include "turbulence/ArtificialViscosity.hpp"
 #include "turbulence/LaminarSPS.hpp"
 #include "turbulence/LaminarViscosity.hpp"
-#include "turbulence/SphPass.hpp"
+#include "interaction/SphPass.hpp"
 
 namespace msph {
 

@@ -1,4 +1,4 @@
-#include "turbulence/RegisterPasses.hpp"
+#include "interaction/RegisterPasses.hpp"
 
 namespace {
 const struct Registration {

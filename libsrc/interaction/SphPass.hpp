@@ -27,7 +27,7 @@
 
 #include "corrections/MomentMatrix.hpp"
 #include "kernels/KernelAt.hpp"
-#include "particles/SphModels.hpp"
+#include "interaction/InteractionPass.hpp"
 #include "turbulence/PairTerms.hpp"
 
 #include <algorithm>

@@ -1,0 +1,36 @@
+#include "interaction/InteractionPass.hpp"
+
+namespace msph {
+
+template <int dim>
+Registry<typename InteractionPass<dim>::Factory>& InteractionPass<dim>::table() {
+    static Registry<Factory> r("interaction passes");
+    return r;
+}
+
+template <int dim>
+std::unique_ptr<InteractionPass<dim>> InteractionPass<dim>::New(const SphSettings<dim>& settings,
+                                                                const Dictionary& schemes,
+                                                                const Dictionary& turbulence) {
+    // Check each name against its own list first, so the message says which
+    // one is wrong and what would be valid (the kernel: SmoothingKernel::New).
+    const std::string model = turbulence.get<std::string>("model");
+    checkName(turbulence, turbulence.entry("model"), "viscosity model", "viscosity models", model, keyField(table(), 1),
+              "msphInteraction");
+    const std::string correction = schemes.getOrDefault<std::string>("kernelCorrection", "none");
+    if (schemes.found("kernelCorrection"))
+        checkName(schemes, schemes.entry("kernelCorrection"), "kernel correction", "kernel corrections", correction,
+                  keyField(table(), 2), "msphInteraction");
+    const std::string key = settings.kernel + "/" + model + "/" + correction;
+    const Factory* f = table().find(key);
+    if (!f)
+        schemes.fatal(schemes.entry("kernel"), "no compiled interaction pass for kernel '" + settings.kernel +
+                                                   "', viscosity model '" + model + "' and kernel correction '" +
+                                                   correction + "'\n" + table().validList());
+    return (*f)(settings, turbulence);
+}
+
+template class InteractionPass<2>;
+template class InteractionPass<3>;
+
+}  // namespace msph

@@ -1,0 +1,32 @@
+// mSPH: the density-filter family: interface and selector (msphCorrections registers the filters).
+#pragma once
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+#include "particles/NeighbourList.hpp"
+#include "particles/SphSettings.hpp"
+
+#include <functional>
+#include <memory>
+
+namespace msph {
+
+//- Density re-initialisation of fluid particles (Eq. 31), a pass of its own
+//  on the state after a full step. Returns the number of fallbacks.
+template <int dim>
+class DensityFilter {
+public:
+    virtual ~DensityFilter() = default;
+    virtual long apply(ParticleSet<dim>& particles, const NeighbourList<dim>& neighbours) = 0;
+
+    using Factory = std::function<std::unique_ptr<DensityFilter>(const SphSettings<dim>&)>;
+    //- Keyed "<kernel>/<filter kernel>" (shepard | completeness).
+    static Registry<Factory>& table();
+    //- From msphSchemes' densityFilter { type reinitialise; kernel ...; }.
+    static std::unique_ptr<DensityFilter> New(const SphSettings<dim>& settings, const Dictionary& filterDict);
+};
+
+extern template class DensityFilter<2>;
+extern template class DensityFilter<3>;
+
+}  // namespace msph

@@ -1,0 +1,41 @@
+// mSPH: what every model needs to know of the case (read by readSphSettings).
+#pragma once
+
+#include "particles/TaitEquation.hpp"
+#include "particles/Vector.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace msph {
+
+//- What every model needs to know of the case, read once by the solver.
+template <int dim>
+struct SphSettings {
+    double dx = 0;            // initial particle spacing [m]
+    double h = 0;             // smoothing length [m] (hdx * dx)
+    double rho0 = 1000;       // reference density [kg/m^3]
+    TaitEquation eos;         // c0, B
+    Vector<dim> g = Vector<dim>::Zero();
+    double eta2 = 0;          // 0.01 h^2, keeps 1/r^2 finite
+    double xsphEpsilon = 0.5; // paper Eq. 24
+    std::string kernel;       // type name of the kernel
+    double support = 2;       // kernel support radius / h
+    bool variableH = false;   // h_a = h (rho0/rho_a)^(1/dim), h_ab = (h_a + h_b)/2
+    bool conservativeMomentum = false;  // Bonet & Lok's pressure force (momentumGradient conservative)
+    bool boundaryContinuity = true;     // boundary particles integrate continuity (false: the boundary model sets rho)
+    bool freeSlipWalls = false;         // boundary { wallViscosity freeSlip; }: no viscous force from walls
+    //- Density diffusion (delta-SPH), not in the paper: msphSchemes densityDiffusion.
+    enum class Diffusion { none, molteniColagrossi, fourtakas } densityDiffusion = Diffusion::none;
+    double delta = 0.1;
+    double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
+
+    //- h_a; the constant h unless variableH.
+    double smoothingLength(double rho_a) const {
+        if (!variableH) return h;
+        const double r = rho0 / rho_a;
+        return h * (dim == 2 ? std::sqrt(r) : std::cbrt(r));
+    }
+};
+
+}  // namespace msph
