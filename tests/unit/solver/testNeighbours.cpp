@@ -1,14 +1,18 @@
-// The neighbour list during a violent run: a 2D dam break (a column 0.2 m x
-// 0.4 m released into a 0.6 m tank, dx = 1 cm) runs through its impact on the
-// far wall. Every 5 steps, every pair within the current kernel support (the
+// The neighbour list during a violent run, and thread independence: a 2D
+// dam break (a column 0.2 m x 0.4 m released into a 0.6 m tank, dx = 1 cm)
+// runs through its impact on the far wall. Every 5 steps, every pair within the current kernel support (the
 // largest h, variable h) that a pass uses (not boundary-boundary) is checked,
 // by brute force over all pairs, to be in the list the solver's passes read.
-// The list must also be reused: fewer builds than steps.
+// The list must also be reused: fewer builds than steps. The same dam break
+// (SPH, and mSPH-T-K with adami walls and velocityVerlet) ends bitwise the
+// same on 1, 2 and 4 threads.
 #include "../core/TestFiles.hpp"
 #include "SphSolver.hpp"
 #include "core/Libraries.hpp"
 
 #include <gtest/gtest.h>
+
+#include <omp.h>
 
 #include <cstdlib>
 #include <set>
@@ -19,24 +23,29 @@ namespace {
 
 const char* header = "FoamFile { version 2.0; format ascii; class dictionary; }\n";
 
-void neighboursDuringDamBreak(const std::string& scheme) {
-    test::TempDir dir;
+//- A 2D dam break: a column 0.2 m x 0.4 m in a 0.6 m tank, dx = 1 cm.
+void writeDamBreak(const test::TempDir& dir, const std::string& schemes, const std::string& turbulence, double endTime) {
     dir.write("system/controlDict", std::string(header) +
-                                        "libs (msphKernels msphTurbulence msphBoundaries);\n"
-                                        "endTime 0.25;\nwriteInterval 0.1;\nlogInterval 100000;\n");
+                                        "libs (msphKernels msphCorrections msphTurbulence msphBoundaries);\n"
+                                        "endTime " + std::to_string(endTime) + ";\nwriteInterval 0.1;\nlogInterval 100000;\n");
     dir.write("system/blockParticlesDict", std::string(header) +
                                                "dimension 2;\ndx 0.01;\n"
                                                "fluid { water { type box; min (0 0); max (0.2 0.4); } }\n"
                                                "walls { tank { type box; min (0 0); max (0.6 0.6); layers 2; open (yMax); } }\n");
-    dir.write("system/msphSchemes", std::string(header) + "kernel cubicSpline;\nsmoothingLength { hdx 1.3; variable true; }\n"
-                                                          "xsph { epsilon 0.5; }\nCFL 0.3;\nboundary { type dynamic; }\n"
-                                                          "timeScheme " + scheme + ";\n");
+    dir.write("system/msphSchemes", std::string(header) + "kernel cubicSpline;\nxsph { epsilon 0.5; }\nCFL 0.3;\n" + schemes);
     dir.write("constant/physicalProperties", std::string(header) +
                                                  "rho0 1000;\ng (0 -9.81);\nequationOfState { type tait; c0 20; }\n");
-    dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.1; }\n");
+    dir.write("constant/turbulenceProperties", std::string(header) + turbulence);
     const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
     ASSERT_EQ(std::system(cmd.c_str()), 0);
+}
 
+const std::string artificial = "model artificial;\nartificialCoeffs { alpha 0.1; }\n";
+
+void neighboursDuringDamBreak(const std::string& scheme) {
+    test::TempDir dir;
+    writeDamBreak(dir, "smoothingLength { hdx 1.3; variable true; }\nboundary { type dynamic; }\ntimeScheme " + scheme + ";\n",
+                  artificial, 0.25);
     const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
     loadLibraries(controlDict);
     SphSolver<2> solver(dir.path(), controlDict);
@@ -72,7 +81,49 @@ void neighboursDuringDamBreak(const std::string& scheme) {
     EXPECT_LT(builds, solver.steps() / 2) << "the list must outlive several steps";
 }
 
+
+//- The particle state (by id) after a dam break run to 0.1 s on `threads` threads.
+ParticleSet<2> runOnThreads(const std::string& schemes, const std::string& turbulence, int threads) {
+    test::TempDir dir;
+    writeDamBreak(dir, schemes, turbulence, 0.1);
+    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
+    loadLibraries(controlDict);
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    SphSolver<2> solver(dir.path(), controlDict);
+    solver.run();
+    omp_set_num_threads(before);
+    ParticleSet<2> P = solver.particles();
+    P.permute(P.idOrder());
+    return P;
+}
+
+// Bitwise the same state for 1, 2 and 4 threads: every particle gathers
+// over its own list in a fixed order, and the reductions (min dt, max force)
+// are exact.
+void sameForAnyThreadCount(const std::string& schemes, const std::string& turbulence) {
+    const ParticleSet<2> one = runOnThreads(schemes, turbulence, 1);
+    for (int threads : {2, 4}) {
+        const ParticleSet<2> P = runOnThreads(schemes, turbulence, threads);
+        ASSERT_EQ(P.size(), one.size());
+        long differ = 0;
+        for (std::size_t a = 0; a < P.size(); ++a)
+            differ += !(P.x[a] == one.x[a] && P.u[a] == one.u[a] && P.rho[a] == one.rho[a]);
+        EXPECT_EQ(differ, 0) << threads << " threads: particles differing from the 1-thread run";
+    }
+}
+
 }  // namespace
 
 TEST(NeighbourList, NoPairMissedDuringADamBreakPredictorCorrector) { neighboursDuringDamBreak("predictorCorrector"); }
 TEST(NeighbourList, NoPairMissedDuringADamBreakVelocityVerlet) { neighboursDuringDamBreak("velocityVerlet"); }
+
+TEST(ThreadIndependence, SphIsBitwiseTheSameFor1And2And4Threads) {
+    sameForAnyThreadCount("boundary { type dynamic; }\n", artificial);
+}
+TEST(ThreadIndependence, MsphTKIsBitwiseTheSameFor1And2And4Threads) {
+    sameForAnyThreadCount("kernelCorrection completeness;\nmomentumGradient conservative;\n"
+                          "densityFilter { type reinitialise; kernel completeness; interval 20; }\n"
+                          "boundary { type adami; }\ntimeScheme velocityVerlet;\n",
+                          "model laminarSPS;\n");
+}
