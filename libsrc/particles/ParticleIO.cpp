@@ -19,7 +19,8 @@ int readDimension(const std::string& caseDir, const std::string& timeName) {
 
 template <int dim>
 void writeTimeDirectory(const std::string& caseDir, const std::string& timeName, const ParticleSet<dim>& ps,
-                        const std::vector<double>& p, const TimeState& state, bool binary, int precision) {
+                        const std::vector<double>& p, const TimeState& state, bool binary, int precision,
+                        const CarriedState<dim>& carried) {
     const fs::path final = fs::path(caseDir) / timeName;
     const fs::path tmp = fs::path(caseDir) / ("." + timeName + ".writing");
     fs::remove_all(tmp);
@@ -58,6 +59,27 @@ void writeTimeDirectory(const std::string& caseDir, const std::string& timeName,
                   "value       %.17g;\nname        \"%s\";\nindex       %ld;\ndeltaT      %.17g;\ndimension   %d;\n",
                   state.time, timeName.c_str(), state.step, state.deltaT, dim);
     writeFileAtomic((tmp / "uniform" / "time").string(), buf);
+
+    if (!carried.scheme.empty()) {  // at full precision: a restart continues bitwise
+        const std::string cdir = (tmp / "uniform" / "timeScheme").string() + "/";
+        fs::create_directories(cdir);
+        std::string text = "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object state;\n}\n\n"
+                           "scheme      " + carried.scheme + ";\n";
+        for (const auto& [name, value] : carried.values) {
+            std::snprintf(buf, sizeof buf, "%-11s %.17g;\n", name.c_str(), value);
+            text += buf;
+        }
+        writeFileAtomic(cdir + "state", text);
+        for (const auto& [name, f] : carried.scalars) {
+            for (std::size_t i = 0; i < n; ++i) scalar[i] = f[order[i]];
+            writeField(cdir + name, name, "scalarField", scalar.data(), n, 1, binary, 17);
+        }
+        for (const auto& [name, f] : carried.vectors) {
+            for (std::size_t i = 0; i < n; ++i)
+                for (int d = 0; d < dim; ++d) vec[i * dim + d] = f[order[i]][d];
+            writeField(cdir + name, name, vclass, vec.data(), n, dim, binary, 17);
+        }
+    }
 
     fs::remove_all(final);
     fs::rename(tmp, final);
@@ -122,10 +144,44 @@ ParticleSet<dim> readTimeDirectory(const std::string& caseDir, const std::string
     return ps;
 }
 
+template <int dim>
+CarriedState<dim> readCarriedState(const std::string& caseDir, const std::string& timeName, std::size_t particles) {
+    CarriedState<dim> c;
+    const std::string cdir = (fs::path(caseDir) / timeName / "uniform" / "timeScheme").string() + "/";
+    if (!fs::exists(cdir + "state")) return c;
+    const Dictionary d = Dictionary::read(cdir + "state");
+    for (const Entry& e : d.entries()) {
+        if (e.keyword == "FoamFile") continue;
+        if (e.keyword == "scheme") c.scheme = d.get<std::string>("scheme");
+        else c.values[e.keyword] = d.get<double>(e.keyword);
+    }
+    for (const auto& entry : fs::directory_iterator(cdir)) {
+        const std::string name = entry.path().filename().string();
+        if (name == "state") continue;
+        const FieldData f = readField(entry.path().string());
+        if (f.count() != particles)
+            fatalInput(entry.path().string(), 0, "", "has " + std::to_string(f.count()) + " values for " +
+                                                         std::to_string(particles) + " particles");
+        if (f.components == 1) {
+            c.scalars[name] = f.values;
+        } else if (f.components == dim) {
+            auto& v = c.vectors[name];
+            v.resize(particles);
+            for (std::size_t i = 0; i < particles; ++i)
+                for (int k = 0; k < dim; ++k) v[i][k] = f.values[i * dim + k];
+        } else {
+            fatalInput(entry.path().string(), 1, "class", "expected a scalar or a " + std::to_string(dim) + "D vector field");
+        }
+    }
+    return c;
+}
+
 template void writeTimeDirectory<2>(const std::string&, const std::string&, const ParticleSet<2>&,
-                                    const std::vector<double>&, const TimeState&, bool, int);
+                                    const std::vector<double>&, const TimeState&, bool, int, const CarriedState<2>&);
 template void writeTimeDirectory<3>(const std::string&, const std::string&, const ParticleSet<3>&,
-                                    const std::vector<double>&, const TimeState&, bool, int);
+                                    const std::vector<double>&, const TimeState&, bool, int, const CarriedState<3>&);
+template CarriedState<2> readCarriedState<2>(const std::string&, const std::string&, std::size_t);
+template CarriedState<3> readCarriedState<3>(const std::string&, const std::string&, std::size_t);
 template ParticleSet<2> readTimeDirectory<2>(const std::string&, const std::string&, TimeState&, std::vector<double>*);
 template ParticleSet<3> readTimeDirectory<3>(const std::string&, const std::string&, TimeState&, std::vector<double>*);
 

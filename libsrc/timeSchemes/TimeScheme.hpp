@@ -15,6 +15,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "interaction/InteractionPass.hpp"
+#include "particles/ParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <functional>
@@ -53,6 +54,11 @@ public:
     virtual void stateChanged() {}
     //- The particles were reordered, new[i] = old[order[i]]: reorder what is carried.
     virtual void permute(const std::vector<std::size_t>& /*order*/) {}
+    //- What the scheme carries to the next step (written with each time
+    //  directory); nothing (an empty scheme name) by default.
+    virtual CarriedState<dim> carried() const { return {}; }
+    //- At a restart: take back what carried() gave, where the scheme name matches.
+    virtual void restore(CarriedState<dim>&& /*state*/) {}
 
     //- The largest stable step for these rates and this CFL number.
     virtual double maxDeltaT(const StepLimits& limits, double h, double cfl) const;

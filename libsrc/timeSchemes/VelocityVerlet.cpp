@@ -57,6 +57,28 @@ void VelocityVerlet<dim>::permute(const std::vector<std::size_t>& order) {
     ParticleSet<dim>::permuteField(D_, order);
 }
 
+template <int dim>
+CarriedState<dim> VelocityVerlet<dim>::carried() const {
+    CarriedState<dim> c;
+    if (!carried_) return c;
+    c.scheme = "velocityVerlet";
+    c.vectors = {{"dUdt", F_}, {"Utransport", U_}};
+    c.scalars = {{"drhodt", D_}};
+    c.values = {{"dtCFL", limits_.dtCFL}, {"maxForce", limits_.maxForce}, {"maxViscosity", limits_.maxViscosity}};
+    return c;
+}
+
+template <int dim>
+void VelocityVerlet<dim>::restore(CarriedState<dim>&& c) {
+    if (c.scheme != "velocityVerlet" || !c.vectors.count("dUdt") || !c.vectors.count("Utransport") || !c.scalars.count("drhodt"))
+        return;  // another scheme's state, or none: evaluate afresh
+    F_ = std::move(c.vectors["dUdt"]);
+    U_ = std::move(c.vectors["Utransport"]);
+    D_ = std::move(c.scalars["drhodt"]);
+    limits_ = {c.values["dtCFL"], c.values["maxForce"], c.values["maxViscosity"]};
+    carried_ = true;
+}
+
 template class VelocityVerlet<2>;
 template class VelocityVerlet<3>;
 

@@ -12,7 +12,9 @@
 // part of F, taken at u^{n+1/2}, is first order. A "symplectic" scheme that
 // advances rho and u half a step from state n and then a full step with the
 // mid-point rates is the midpoint rule again for acoustics: this is not it.
-// After a density filter or a restart, F^n is evaluated afresh.
+// After a density filter, F^n is evaluated afresh; at a restart it is read
+// back from the time directory (uniform/timeScheme), so the continued run is
+// bitwise the uninterrupted one.
 //
 //   system/msphSchemes:  timeScheme velocityVerlet;
 #pragma once
@@ -27,6 +29,8 @@ public:
     double step(TimeIntegrable<dim>& system, const std::function<double(const StepLimits&)>& deltaT) override;
     void stateChanged() override { carried_ = false; }
     void permute(const std::vector<std::size_t>& order) override;
+    CarriedState<dim> carried() const override;
+    void restore(CarriedState<dim>&& state) override;
 
 private:
     void carry(const PassOutput<dim>& rates, double dt);

@@ -34,7 +34,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
     if (P_.count(fluid) == 0)
         fatalInput(caseDir + "/" + runTime_.startName() + "/particles/type", 0, "", "the case has no fluid particles");
-    state_.time = runTime_.startTime();
+    // the time from uniform/time's value, not from the directory name (rounded to timePrecision)
+    scheme_->restore(readCarriedState<dim>(caseDir, runTime_.startName(), P_.size()));
 
     std::tie(domainMin_, domainMax_) = caseDomain(schemes, P_);
     readFunctionObjects();
@@ -178,11 +179,12 @@ void SphSolver<dim>::executeFunctionObjects() {
 }
 
 template <int dim>
-void SphSolver<dim>::write() {
+void SphSolver<dim>::write(bool carried) {
     updateNeighbours(false);
     updateEquationOfState();
     const std::string name = runTime_.timeName(state_.time);
-    writeTimeDirectory<dim>(caseDir_, name, P_, p_, state_, runTime_.binary(), runTime_.writePrecision());
+    writeTimeDirectory<dim>(caseDir_, name, P_, p_, state_, runTime_.binary(), runTime_.writePrecision(),
+                            carried ? scheme_->carried() : CarriedState<dim>{});
     sortNext_ = true;  // a run continued from this time starts with a sorted build: so does this one
     std::cout << "Writing time " << name << std::endl;
 }
@@ -243,7 +245,7 @@ void SphSolver<dim>::run() {
             P_.rho = rho0_;
             state_.time = tOld;
             --state_.step;
-            write();
+            write(false);  // the scheme's carried rates belong to the failed step
             throw FatalError("step " + std::to_string(state_.step + 1) + " at t = " + std::to_string(tOld) +
                              " s: " + problem + "\nThe last good state was written to " + caseDir_ + "/" +
                              runTime_.timeName(tOld));

@@ -59,7 +59,8 @@ private:
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
     void executeFunctionObjects();
-    void write();
+    //- The state as a time directory; `carried`: with the time scheme's carried state.
+    void write(bool carried = true);
 
     std::string caseDir_;
     Time runTime_;

@@ -15,6 +15,7 @@
 #include <omp.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <set>
 
 using namespace msph;
@@ -126,4 +127,72 @@ TEST(ThreadIndependence, MsphTKIsBitwiseTheSameFor1And2And4Threads) {
                           "densityFilter { type reinitialise; kernel completeness; interval 20; }\n"
                           "boundary { type adami; }\ntimeScheme velocityVerlet;\n",
                           "model laminarSPS;\n");
+}
+
+// Bitwise restart (issue: nothing lost): a dam break stopped at a write time
+// and continued with startFrom latestTime ends bitwise where an
+// uninterrupted run ends, for each method and each time scheme, on 1 and 2
+// threads, binary and ascii at 17 digits. What a restart must reproduce: the
+// particle order (sorted (cell, id) builds at every write), the time from
+// `value`, the step counter and so the density filter's cycle, and the
+// time scheme's carried rates (velocityVerlet).
+namespace {
+
+struct Method {
+    const char* name;
+    std::string schemes, turbulence;
+};
+
+const Method methods[] = {
+    {"SPH", "", artificial},
+    {"SPH-T", "", "model laminarSPS;\n"},
+    {"mSPH-T", "densityFilter { type reinitialise; kernel shepard; interval 20; }\n", "model laminarSPS;\n"},
+    {"mSPH-T-K",
+     "kernelCorrection completeness;\nmomentumGradient conservative;\ncompletenessCoeffs { minReciprocalCondition 0.1; }\n"
+     "densityFilter { type reinitialise; kernel completeness; interval 20; }\n",
+     "model laminarSPS;\n"},
+};
+
+ParticleSet<2> runTo(const std::string& caseDir, double endTime, const std::string& extraControl) {
+    std::ofstream(caseDir + "/system/controlDict", std::ios::app) << "endTime " << endTime << ";\n" << extraControl;
+    const Dictionary controlDict = Dictionary::read(caseDir + "/system/controlDict");
+    loadLibraries(controlDict);
+    SphSolver<2> solver(caseDir, controlDict);
+    solver.run();
+    ParticleSet<2> P = solver.particles();
+    P.permute(P.idOrder());
+    return P;
+}
+
+void restartIsBitwise(const Method& m, const std::string& scheme, int threads, const std::string& format) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    test::TempDir whole, split;
+    for (const test::TempDir* dir : {&whole, &split}) {
+        writeDamBreak(*dir, m.schemes + "boundary { type dynamic; }\ntimeScheme " + scheme + ";\n", m.turbulence, 0.06);
+        std::ofstream(dir->path("system/controlDict"), std::ios::app)
+            << "writeInterval 0.03;\nwriteFormat " << format << ";\nwritePrecision 17;\n";
+    }
+    const ParticleSet<2> a = runTo(whole.path(), 0.06, "");
+    runTo(split.path(), 0.03, "");
+    const ParticleSet<2> b = runTo(split.path(), 0.06, "startFrom latestTime;\n");
+    omp_set_num_threads(before);
+    ASSERT_EQ(a.size(), b.size());
+    long differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) differ += !(a.x[i] == b.x[i] && a.u[i] == b.u[i] && a.rho[i] == b.rho[i]);
+    EXPECT_EQ(differ, 0) << m.name << ", " << scheme << ", " << threads << " threads, " << format
+                         << ": particles that differ after the restart";
+}
+
+}  // namespace
+
+TEST(Restart, ContinuedRunIsBitwiseTheUninterruptedOneForEachMethodAndScheme) {
+    for (const Method& m : methods)
+        for (const char* scheme : {"predictorCorrector", "velocityVerlet", "rungeKutta4"}) restartIsBitwise(m, scheme, 2, "binary");
+}
+
+TEST(Restart, ContinuedRunIsBitwiseOnOneThreadAndInAscii) {
+    restartIsBitwise(methods[3], "velocityVerlet", 1, "binary");
+    restartIsBitwise(methods[3], "predictorCorrector", 1, "ascii");
+    restartIsBitwise(methods[0], "velocityVerlet", 2, "ascii");
 }
