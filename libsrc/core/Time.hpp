@@ -33,6 +33,9 @@ public:
     //- The first write time strictly after t.
     double nextWriteTime(double t) const;
     std::string timeName(double t) const;
+    int timePrecision() const { return timePrecision_; }
+    //- One more digit in time names (up to 17); false when already at 17.
+    bool increasePrecision() { return timePrecision_ < 17 && ++timePrecision_; }
 
 private:
     double startTime_ = 0, endTime_ = 0, writeInterval_ = 0;

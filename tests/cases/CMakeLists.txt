@@ -21,6 +21,7 @@ msph_case_test(case.probes probes.sh)
 msph_case_test(case.compareExperiment compareExperiment.sh)
 msph_case_test(case.lobovsky2D lobovsky2D.sh)
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
+msph_case_test(case.signals signals.sh)
 
 # Long validation runs (./Alltest -validation): the method comparison behind
 # the README's tables, about 6 minutes on 2 cores.

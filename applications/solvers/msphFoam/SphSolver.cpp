@@ -4,6 +4,8 @@
 
 #include <omp.h>
 
+#include <csignal>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +16,41 @@
 namespace msph {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Signals, seen by the loop after each step (a handler only sets a flag).
+volatile std::sig_atomic_t stopSignal = 0;   // SIGINT or SIGTERM received
+volatile std::sig_atomic_t writeNowSignal = 0;  // SIGUSR1 received
+
+extern "C" void onStopSignal(int sig) {
+    if (stopSignal) {  // a second one: abort at once
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+    }
+    stopSignal = sig;
+}
+extern "C" void onWriteSignal(int) { writeNowSignal = 1; }
+
+//- Installs the handlers for the lifetime of a run, then restores the previous ones.
+struct SignalHandlers {
+    using Handler = void (*)(int);
+    Handler oldInt, oldTerm, oldUsr1;
+    SignalHandlers() {
+        stopSignal = 0;
+        writeNowSignal = 0;
+        oldInt = std::signal(SIGINT, onStopSignal);
+        oldTerm = std::signal(SIGTERM, onStopSignal);
+        oldUsr1 = std::signal(SIGUSR1, onWriteSignal);
+    }
+    ~SignalHandlers() {
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+        std::signal(SIGUSR1, oldUsr1);
+    }
+};
+
+}  // namespace
 
 template <int dim>
 SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlDict)
@@ -182,7 +219,18 @@ template <int dim>
 void SphSolver<dim>::write(bool carried) {
     updateNeighbours(false);
     updateEquationOfState();
-    const std::string name = runTime_.timeName(state_.time);
+    std::string name = runTime_.timeName(state_.time);
+    // Never overwrite the directory of another time (a write at an arbitrary
+    // time, SIGUSR1): raise the time precision, as OpenFOAM does.
+    auto otherTime = [&](const std::string& n) {
+        const std::string file = caseDir_ + "/" + n + "/uniform/time";
+        return fs::exists(file) && Dictionary::read(file).get<double>("value") != state_.time;
+    };
+    while (otherTime(name) && runTime_.increasePrecision()) {
+        name = runTime_.timeName(state_.time);
+        std::cout << "Increased the timePrecision to " << runTime_.timePrecision() << " to distinguish time " << name
+                  << " from an existing directory" << std::endl;
+    }
     writeTimeDirectory<dim>(caseDir_, name, P_, p_, state_, runTime_.binary(), runTime_.writePrecision(),
                             carried ? scheme_->carried() : CarriedState<dim>{});
     sortNext_ = true;  // a run continued from this time starts with a sorted build: so does this one
@@ -216,6 +264,7 @@ void SphSolver<dim>::run() {
     double dtFirst = 0;
     const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
     executeFunctionObjects();  // at the start time too, as OpenFOAM does
+    const SignalHandlers signals;
 
     while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
         updateNeighbours(true);
@@ -252,9 +301,19 @@ void SphSolver<dim>::run() {
         }
 
         executeFunctionObjects();
-        if (state_.time >= nextWrite) {
+        const bool atWriteTime = state_.time >= nextWrite;
+        if (atWriteTime || stopSignal || writeNowSignal) {
             write();
-            nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+            writeNowSignal = 0;
+            if (atWriteTime) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+        }
+        if (stopSignal) {
+            std::printf("Stopped by signal %s at t = %.9g s (step %ld); the state was written to %s/%s\n"
+                        "Continue with startFrom latestTime in system/controlDict.\n",
+                        stopSignal == SIGINT ? "SIGINT" : "SIGTERM", state_.time, state_.step, caseDir_.c_str(),
+                        runTime_.timeName(state_.time).c_str());
+            std::fflush(stdout);
+            return;
         }
         if ((state_.step - stepStart) % logInterval_ == 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
