@@ -18,12 +18,19 @@ class DensityFilter {
 public:
     virtual ~DensityFilter() = default;
     virtual long apply(ParticleSet<dim>& particles, const NeighbourList<dim>& neighbours) = 0;
+    //- Applied after every `interval`-th step.
+    long interval() const { return interval_; }
 
     using Factory = std::function<std::unique_ptr<DensityFilter>(const SphSettings<dim>&)>;
     //- Keyed "<kernel>/<filter kernel>" (shepard | completeness).
     static Registry<Factory>& table();
-    //- From msphSchemes' densityFilter { type reinitialise; kernel ...; }.
-    static std::unique_ptr<DensityFilter> New(const SphSettings<dim>& settings, const Dictionary& filterDict);
+    //- From msphSchemes' densityFilter { type reinitialise; kernel ...; interval ...; }:
+    //  nullptr where there is none or `type none` (kernel and interval are
+    //  then accepted and unused, so a method switch is one word).
+    static std::unique_ptr<DensityFilter> New(const SphSettings<dim>& settings, const Dictionary& schemes);
+
+private:
+    long interval_ = 20;
 };
 
 extern template class DensityFilter<2>;

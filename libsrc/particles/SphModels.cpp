@@ -19,13 +19,24 @@ Registry<typename DensityFilter<dim>::Factory>& DensityFilter<dim>::table() {
 }
 
 template <int dim>
-std::unique_ptr<DensityFilter<dim>> DensityFilter<dim>::New(const SphSettings<dim>& settings, const Dictionary& d) {
+std::unique_ptr<DensityFilter<dim>> DensityFilter<dim>::New(const SphSettings<dim>& settings, const Dictionary& schemes) {
+    if (!schemes.found("densityFilter")) return nullptr;
+    const Dictionary& d = schemes.subDict("densityFilter");
+    d.checkKeys({"type", "kernel", "interval"});
+    const std::string type = d.get<std::string>("type");
+    if (type == "none") return nullptr;
+    if (type != "reinitialise")
+        d.fatal(d.entry("type"), "unknown density filter '" + type + "'\nValid density filters are: none reinitialise");
+    const long interval = d.getOrDefault<long>("interval", 20);
+    if (interval < 1) d.fatal(d.entry("interval"), "must be at least 1 (steps), found " + d.entry("interval").valueText());
     const std::string kernel = d.get<std::string>("kernel");
     checkName(d, d.entry("kernel"), "density-filter kernel", "density-filter kernels", kernel, keyField(table(), 1),
               "msphCorrections");
     const Factory* f = table().find(settings.kernel + "/" + kernel);
     if (!f) d.fatal(d.entry("kernel"), "no compiled density filter for kernel '" + settings.kernel + "'\n" + table().validList());
-    return (*f)(settings);
+    auto filter = (*f)(settings);
+    filter->interval_ = interval;
+    return filter;
 }
 
 template <int dim>

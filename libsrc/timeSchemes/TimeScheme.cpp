@@ -13,15 +13,19 @@ Registry<typename TimeScheme<dim>::Factory>& TimeScheme<dim>::table() {
 
 template <int dim>
 std::unique_ptr<TimeScheme<dim>> TimeScheme<dim>::New(const Dictionary& schemes) {
-    if (!schemes.found("timeScheme")) return (*table().find("predictorCorrector"))(schemes);
-    return table().lookup(schemes, "timeScheme")(schemes);
+    const double cfl = schemes.getPositiveOrDefault("CFL", 0.3);
+    if (cfl > 1) schemes.fatal(schemes.entry("CFL"), "must lie in (0, 1]");
+    auto scheme = schemes.found("timeScheme") ? table().lookup(schemes, "timeScheme")(schemes)
+                                              : (*table().find("predictorCorrector"))(schemes);
+    scheme->cfl_ = cfl;
+    return scheme;
 }
 
 template <int dim>
-double TimeScheme<dim>::maxDeltaT(const StepLimits& l, double h, double cfl) const {
+double TimeScheme<dim>::maxDeltaT(const StepLimits& l, double h) const {
     double dt = l.dtCFL;
     if (l.maxForce > 0) dt = std::min(dt, std::sqrt(h / l.maxForce));
-    dt *= cfl;
+    dt *= cfl_;
     if (l.maxViscosity > 0) dt = std::min(dt, 0.125 * h * h / l.maxViscosity);
     return dt;
 }

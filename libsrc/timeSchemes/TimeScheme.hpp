@@ -60,13 +60,18 @@ public:
     //- At a restart: take back what carried() gave, where the scheme name matches.
     virtual void restore(CarriedState<dim>&& /*state*/) {}
 
-    //- The largest stable step for these rates and this CFL number.
-    virtual double maxDeltaT(const StepLimits& limits, double h, double cfl) const;
+    //- The largest stable step for these rates (smoothing length h) at the scheme's CFL number.
+    virtual double maxDeltaT(const StepLimits& limits, double h) const;
+    double cfl() const { return cfl_; }
 
     using Factory = std::function<std::unique_ptr<TimeScheme>(const Dictionary& schemes)>;
     static Registry<Factory>& table();
-    //- From msphSchemes' `timeScheme` (default predictorCorrector).
+    //- From msphSchemes' `timeScheme` (default predictorCorrector) and `CFL`
+    //  (default 0.3, in (0, 1]).
     static std::unique_ptr<TimeScheme> New(const Dictionary& schemes);
+
+private:
+    double cfl_ = 0.3;
 
 protected:
     //- rho = rho0 + f drho for every particle; x = x0 + f U and u = u0 + f dudt

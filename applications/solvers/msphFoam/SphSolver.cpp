@@ -83,25 +83,8 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion",
                  "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain", "neighbourSkin"});
     neighbours_.setSkin(d.getPositiveOrDefault("neighbourSkin", 0.2) * s_.h);
-
-    if (d.found("densityFilter")) {
-        const Dictionary& f = d.subDict("densityFilter");
-        const std::string type = f.get<std::string>("type");
-        if (type == "reinitialise") {
-            f.checkKeys({"type", "kernel", "interval"});
-            filterInterval_ = f.getOrDefault<long>("interval", 20);
-            if (filterInterval_ < 1)
-                f.fatal(f.entry("interval"), "must be at least 1 (steps), found " + f.entry("interval").valueText());
-            densityFilter_ = DensityFilter<dim>::New(s_, f);
-        } else if (type == "none") {
-            f.checkKeys({"type", "kernel", "interval"});  // kept, unused, so a method switch is one word
-        } else {
-            f.fatal(f.entry("type"), "unknown density filter '" + type + "'\nValid density filters are: none reinitialise");
-        }
-    }
+    densityFilter_ = DensityFilter<dim>::New(s_, d);
     scheme_ = TimeScheme<dim>::New(d);
-    cfl_ = d.getPositiveOrDefault("CFL", 0.3);
-    if (cfl_ > 1) d.fatal(d.entry("CFL"), "must lie in (0, 1]");
 }
 
 template <int dim>
@@ -162,7 +145,7 @@ const PassOutput<dim>& SphSolver<dim>::evaluate() {
 
 template <int dim>
 double SphSolver<dim>::chooseDeltaT(const StepLimits& limits, double target) const {
-    const double dt = scheme_->maxDeltaT(limits, s_.h, cfl_);
+    const double dt = scheme_->maxDeltaT(limits, s_.h);
     // Land on the next write time (OpenFOAM's adjustTimeStep): take the rest
     // when it fits, or split the last two steps evenly.
     const double remaining = target - state_.time;
@@ -274,7 +257,7 @@ void SphSolver<dim>::run() {
 
         const double dt = scheme_->step(*this, deltaT);
         if (dtFirst == 0) dtFirst = dt;
-        if (densityFilter_ && (state_.step + 1) % filterInterval_ == 0) {
+        if (densityFilter_ && (state_.step + 1) % densityFilter_->interval() == 0) {
             updateNeighbours(false);
             fallbacks_ += densityFilter_->apply(P_, neighbours_);
             scheme_->stateChanged();

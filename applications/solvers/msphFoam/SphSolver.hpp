@@ -65,7 +65,6 @@ private:
     std::string caseDir_;
     Time runTime_;
     SphSettings<dim> s_;
-    double cfl_ = 0.3;
     long logInterval_ = 100;
     Vector<dim> domainMin_, domainMax_;
 
@@ -73,7 +72,6 @@ private:
     std::unique_ptr<TimeScheme<dim>> scheme_;
     std::unique_ptr<BoundaryModel<dim>> boundary_;
     std::unique_ptr<DensityFilter<dim>> densityFilter_;
-    long filterInterval_ = 0;
     long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
     bool sortNext_ = true;      // re-sort at the next step start (after a write: restarts reproduce the order)
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;

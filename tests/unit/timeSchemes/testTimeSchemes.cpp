@@ -144,8 +144,9 @@ TEST(TimeSchemes, ViscousBoundLimitsTheStep) {
     auto s = scheme("predictorCorrector");
     const double h = 0.01;
     // acoustic bound CFL h/c = 0.3 * 1e-3; viscous 0.125 h^2/nu = 1.25e-4 for nu = 0.1
-    EXPECT_DOUBLE_EQ(s->maxDeltaT(StepLimits{0.01 / 10, 0, 0}, h, 0.3), 0.3 * 1e-3);
-    EXPECT_DOUBLE_EQ(s->maxDeltaT(StepLimits{0.01 / 10, 0, 0.1}, h, 0.3), 0.125 * h * h / 0.1);
+    EXPECT_DOUBLE_EQ(s->cfl(), 0.3);  // the default
+    EXPECT_DOUBLE_EQ(s->maxDeltaT(StepLimits{0.01 / 10, 0, 0}, h), 0.3 * 1e-3);
+    EXPECT_DOUBLE_EQ(s->maxDeltaT(StepLimits{0.01 / 10, 0, 0.1}, h), 0.125 * h * h / 0.1);
 }
 
 TEST(TimeSchemes, UnknownSchemeNamesFileLineAndValidOnes) {
