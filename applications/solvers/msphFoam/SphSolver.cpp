@@ -71,7 +71,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
     if (P_.count(fluid) == 0)
         fatalInput(caseDir + "/" + runTime_.startName() + "/particles/type", 0, "", "the case has no fluid particles");
-    // the time from uniform/time's value, not from the directory name (rounded to timePrecision)
+    // state_.time is uniform/time's value, not the directory name (rounded to
+    // timePrecision); the time scheme takes back what it carried, if anything
     scheme_->restore(readCarriedState<dim>(caseDir, runTime_.startName(), P_.size()));
 
     std::tie(domainMin_, domainMax_) = caseDomain(schemes, P_);
