@@ -35,11 +35,6 @@ std::vector<std::string> Time::timeDirectories(const std::string& caseDir) {
 }
 
 Time::Time(const Dictionary& dict, const std::string& caseDir) {
-    dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl",
-                    "writeInterval", "writeFormat", "writePrecision", "timePrecision", "libs", "logInterval",
-                    "timeFormat"});
-    if (dict.found("stopAt") && dict.get<std::string>("stopAt") != "endTime")
-        dict.fatal(dict.entry("stopAt"), "expected endTime, found '" + dict.get<std::string>("stopAt") + "'");
     if (dict.found("timeFormat") && dict.get<std::string>("timeFormat") != "general")
         dict.fatal(dict.entry("timeFormat"), "expected general, found '" + dict.get<std::string>("timeFormat") + "'");
     timePrecision_ = dict.getOrDefault<int>("timePrecision", 6);
@@ -60,15 +55,33 @@ Time::Time(const Dictionary& dict, const std::string& caseDir) {
         dict.get<std::string>("writeControl") != "runTime")
         dict.fatal(dict.entry("writeControl"), "expected adjustableRunTime (write times in simulated seconds), found '" +
                                                    dict.get<std::string>("writeControl") + "'");
-    endTime_ = dict.get<double>("endTime");
+    modify(dict);  // first: it checks every keyword
     if (endTime_ < startTime_) dict.fatal(dict.entry("endTime"), "endTime is before the start time");
-    writeInterval_ = dict.getPositive("writeInterval");
     const std::string format = dict.getOrDefault<std::string>("writeFormat", "ascii");
     if (format != "ascii" && format != "binary")
         dict.fatal(dict.entry("writeFormat"), "expected ascii or binary, found '" + format + "'");
     binary_ = format == "binary";
     writePrecision_ = dict.getOrDefault<int>("writePrecision", 8);
     if (writePrecision_ < 1 || writePrecision_ > 17) dict.fatal(dict.entry("writePrecision"), "expected 1 to 17");
+}
+
+void Time::modify(const Dictionary& dict) {
+    dict.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "writeControl",
+                    "writeInterval", "writeFormat", "writePrecision", "timePrecision", "libs", "logInterval",
+                    "timeFormat"});
+    // all read before any is taken: an error changes nothing
+    const std::string stop = dict.getOrDefault<std::string>("stopAt", "endTime");
+    StopAt stopAt = StopAt::endTime;
+    if (stop == "writeNow") stopAt = StopAt::writeNow;
+    else if (stop == "noWriteNow") stopAt = StopAt::noWriteNow;
+    else if (stop == "nextWrite") stopAt = StopAt::nextWrite;
+    else if (stop != "endTime")
+        dict.fatal(dict.entry("stopAt"), "expected endTime, writeNow, noWriteNow or nextWrite, found '" + stop + "'");
+    const double endTime = dict.get<double>("endTime");
+    const double writeInterval = dict.getPositive("writeInterval");
+    stopAt_ = stopAt;
+    endTime_ = endTime;
+    writeInterval_ = writeInterval;
 }
 
 double Time::nextWriteTime(double t) const {

@@ -3,7 +3,10 @@
 //   startFrom      startTime | latestTime;
 //   startTime      0;
 //   endTime        0.2;
+//   stopAt         endTime | writeNow | noWriteNow | nextWrite;
 //   writeInterval  0.01;        // simulated seconds
+// endTime, writeInterval and stopAt are re-read while msphFoam runs
+// (OpenFOAM's runTimeModifiable): edit the file to stop or extend a run.
 //   writeFormat    ascii | binary;
 //   writePrecision 8;
 //   timePrecision  6;           // significant digits of time-directory names
@@ -26,6 +29,11 @@ public:
     double startTime() const { return startTime_; }
     double endTime() const { return endTime_; }
     double writeInterval() const { return writeInterval_; }
+    enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
+    StopAt stopAt() const { return stopAt_; }
+    //- Takes endTime, writeInterval and stopAt from a re-read controlDict;
+    //  an error (FatalError) leaves the settings as they were.
+    void modify(const Dictionary& controlDict);
     bool binary() const { return binary_; }
     int writePrecision() const { return writePrecision_; }
     const std::string& startName() const { return startName_; }
@@ -39,6 +47,7 @@ public:
 
 private:
     double startTime_ = 0, endTime_ = 0, writeInterval_ = 0;
+    StopAt stopAt_ = StopAt::endTime;
     bool binary_ = false;
     int writePrecision_ = 8, timePrecision_ = 6;
     std::string startName_;

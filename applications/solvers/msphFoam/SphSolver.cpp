@@ -55,6 +55,8 @@ struct SignalHandlers {
 template <int dim>
 SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlDict)
     : caseDir_(caseDir), runTime_(controlDict, caseDir) {
+    std::error_code noStamp;
+    controlDictStamp_ = fs::last_write_time(caseDir + "/system/controlDict", noStamp);
     logInterval_ = controlDict.getOrDefault<long>("logInterval", 100);
     if (logInterval_ < 1) controlDict.fatal(controlDict.entry("logInterval"), "must be at least 1 (steps)");
 
@@ -94,6 +96,25 @@ void SphSolver<dim>::readFunctionObjects() {
     if (!fs::exists(file)) return;
     const typename FunctionObject<dim>::Context common{"", "", s_, domainMin_, domainMax_};
     functions_ = FunctionObject<dim>::New(Dictionary::read(file), caseDir_, runTime_.startName(), common);
+}
+
+template <int dim>
+bool SphSolver<dim>::rereadControlDict() {
+    const std::string file = caseDir_ + "/system/controlDict";
+    std::error_code ec;
+    const auto stamp = fs::last_write_time(file, ec);
+    if (ec || stamp == controlDictStamp_) return false;
+    controlDictStamp_ = stamp;
+    try {
+        runTime_.modify(Dictionary::read(file));
+    } catch (const FatalError& e) {
+        std::cout << "Warning: " << file << " changed but cannot be used; the run goes on as before:\n"
+                  << e.what() << std::endl;
+        return false;
+    }
+    std::cout << "Re-read " << file << ": endTime " << runTime_.endTime() << ", writeInterval "
+              << runTime_.writeInterval() << std::endl;
+    return true;
 }
 
 template <int dim>
@@ -251,6 +272,7 @@ void SphSolver<dim>::run() {
     const SignalHandlers signals;
 
     while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
+        if (rereadControlDict()) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
         updateNeighbours(true);
         x0_ = P_.x;
         u0_ = P_.u;
@@ -286,10 +308,19 @@ void SphSolver<dim>::run() {
 
         executeFunctionObjects();
         const bool atWriteTime = state_.time >= nextWrite;
-        if (atWriteTime || stopSignal || writeNowSignal) {
+        const Time::StopAt stopAt = runTime_.stopAt();
+        if (atWriteTime || stopSignal || writeNowSignal || stopAt == Time::StopAt::writeNow) {
             write();
             writeNowSignal = 0;
             if (atWriteTime) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+        }
+        if (!stopSignal && (stopAt == Time::StopAt::writeNow || stopAt == Time::StopAt::noWriteNow ||
+                            (stopAt == Time::StopAt::nextWrite && atWriteTime))) {
+            std::printf("Stopped by stopAt %s in system/controlDict at t = %.9g s (step %ld)%s\n",
+                        stopAt == Time::StopAt::writeNow ? "writeNow" : stopAt == Time::StopAt::noWriteNow ? "noWriteNow" : "nextWrite",
+                        state_.time, state_.step, stopAt == Time::StopAt::noWriteNow ? ", without writing" : "");
+            std::fflush(stdout);
+            return;
         }
         if (stopSignal) {
             std::printf("Stopped by signal %s at t = %.9g s (step %ld); the state was written to %s/%s\n"

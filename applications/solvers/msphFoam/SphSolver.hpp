@@ -16,6 +16,7 @@
 #include "particles/SphModels.hpp"
 #include "timeSchemes/TimeScheme.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -50,6 +51,10 @@ public:
 private:
     void readSchemes(const Dictionary& schemes);
     void readFunctionObjects();
+    //- Re-reads system/controlDict when it changed since it was last read
+    //  (endTime, writeInterval, stopAt; OpenFOAM's runTimeModifiable); an
+    //  unusable edit is reported and ignored. Returns whether it changed.
+    bool rereadControlDict();
     //- Make the neighbour list hold every pair within the support now;
     //  `stepStart`: a rebuild may also re-sort the particles.
     void updateNeighbours(bool stepStart);
@@ -63,6 +68,7 @@ private:
     void write(bool carried = true);
 
     std::string caseDir_;
+    std::filesystem::file_time_type controlDictStamp_{};
     Time runTime_;
     SphSettings<dim> s_;
     long logInterval_ = 100;
