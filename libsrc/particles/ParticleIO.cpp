@@ -4,7 +4,9 @@
 #include "core/FieldIO.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <numeric>
 
 namespace msph {
 
@@ -133,6 +135,16 @@ ParticleSet<dim> readTimeDirectory(const std::string& caseDir, const std::string
     ps.id = id.labels;
     for (std::uint8_t ty : ps.type)
         if (ty > boundary) fatalInput(pdir + "type", 0, "", "unknown particle type " + std::to_string(ty));
+    {  // ids are the particles' identity (output order, restarts): each once
+        std::vector<std::size_t> byId(n);
+        std::iota(byId.begin(), byId.end(), 0);
+        std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return ps.id[a] < ps.id[b]; });
+        for (std::size_t k = 1; k < n; ++k)
+            if (ps.id[byId[k]] == ps.id[byId[k - 1]])
+                fatalInput(pdir + "id", 0, "", "particle id " + std::to_string(ps.id[byId[k]]) + " appears twice (values " +
+                                                   std::to_string(std::min(byId[k], byId[k - 1])) + " and " +
+                                                   std::to_string(std::max(byId[k], byId[k - 1])) + ")");
+    }
     if (p) {
         p->clear();
         if (fs::exists(pdir + "p")) {

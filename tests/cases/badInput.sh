@@ -133,6 +133,67 @@ expectError "unknown density diffusion" "system/msphSchemes:18: type: unknown de
     "Valid density diffusions are: fourtakas molteniColagrossi none" msphFoam
 
 fresh
+echo "stopAt later;" >> system/controlDict
+expectError "unknown stopAt" "system/controlDict:13: stopAt: expected endTime, writeNow, noWriteNow or nextWrite, found 'later'" "" msphFoam
+
+fresh
+echo "startFrom middle;" >> system/controlDict
+expectError "unknown startFrom" "system/controlDict:13: startFrom: expected startTime or latestTime, found 'middle'" "" msphFoam
+
+fresh
+echo "writeInterval 0;" >> system/controlDict
+expectError "zero writeInterval" "system/controlDict:13: writeInterval: must be positive, found 0" "" msphFoam
+
+fresh
+echo "timePrecision 30;" >> system/controlDict
+expectError "timePrecision out of range" "system/controlDict:13: timePrecision: expected 1 to 17" "" msphFoam
+
+fresh
+echo "endTime inf;" >> system/controlDict
+expectError "inf in a dictionary" "system/controlDict:13: endTime: expected a number, found 'inf'" "" msphFoam
+
+fresh
+sed -i 's/^CFL .*/CFL nan;/' system/msphSchemes
+expectError "nan in a dictionary" "system/msphSchemes:16: CFL: expected a number, found 'nan'" "" msphFoam
+
+fresh
+sed -i 's/^CFL .*/CFL high;/' system/msphSchemes
+expectError "word for a number" "system/msphSchemes:16: CFL: expected a number, found 'high'" "" msphFoam
+
+fresh
+sed -i 's/^CFL .*/CFL 2;/' system/msphSchemes
+expectError "CFL above 1" "system/msphSchemes:16: CFL: must lie in (0, 1]" "" msphFoam
+
+fresh
+echo "neighbourSkin -0.1;" >> system/msphSchemes
+expectError "negative neighbour skin" "system/msphSchemes:18: neighbourSkin: must be positive, found -0.1" "" msphFoam
+
+fresh
+echo "boundary { type dynamic;" >> system/msphSchemes
+expectError "unclosed dictionary" "system/msphSchemes:18: boundary: dictionary opened here is never closed by '}'" "" msphFoam
+
+fresh
+echo '#include "nothere"' >> system/msphSchemes
+expectError "missing include" "system/msphSchemes:18: #include: cannot open './system/nothere'" "" msphFoam
+
+fresh
+echo "smoothingLength { hdx -1; }" >> system/msphSchemes
+expectError "negative hdx" "system/msphSchemes:18: hdx: must be positive, found -1" "" msphFoam
+
+fresh
+/usr/bin/python3 -c "
+f = '0/particles/id'; s = open(f).read(); open(f, 'w').write(s.replace('\n1\n', '\n0\n', 1))"
+expectError "duplicate particle id" "0/particles/id: particle id 0 appears twice (values 0 and 1)" "" msphFoam
+
+fresh
+/usr/bin/python3 -c "
+f = '0/particles/rho'; lines = open(f).read().split('\n')
+i = lines.index('(')
+lines[i - 1] = str(int(lines[i - 1]) - 1); del lines[i + 1]
+open(f, 'w').write('\n'.join(lines))"
+expectError "field shorter than positions" "0/particles/rho: has 679 values, positions has 680" "" msphFoam
+
+fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .
 
 echo "$checks bad-input checks passed"
