@@ -1,9 +1,11 @@
 #include "core/Dictionary.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <numeric>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -446,6 +448,34 @@ std::vector<std::string> Dictionary::getWordListOrDefault(std::string_view key) 
     return found(key) ? getWordList(key) : std::vector<std::string>{};
 }
 
+std::string didYouMean(const std::string& name, const std::vector<std::string>& valid) {
+    auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+    auto distance = [&](const std::string& a, const std::string& b) {  // Levenshtein, one row
+        std::vector<std::size_t> row(b.size() + 1);
+        std::iota(row.begin(), row.end(), 0);
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t above = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (lower(a[i - 1]) != lower(b[j - 1]))});
+                diagonal = above;
+            }
+        }
+        return row[b.size()];
+    };
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, name.size() / 3) + 1;
+    for (const std::string& v : valid) {
+        const std::size_t d = distance(name, v);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = v;
+        }
+    }
+    return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
 void Dictionary::checkKeys(std::initializer_list<std::string_view> valid) const {
     for (const Entry& e : entries_) {
         if (e.keyword == "FoamFile") continue;
@@ -455,7 +485,7 @@ void Dictionary::checkKeys(std::initializer_list<std::string_view> valid) const 
         std::string list;
         for (const auto& s : sorted) list += " " + s;
         fatal(e, "unknown keyword '" + e.keyword + "'" + (name_.empty() ? "" : " in '" + name_ + "'") +
-                     "\nValid keywords are:" + list);
+                     didYouMean(e.keyword, sorted) + "\nValid keywords are:" + list);
     }
 }
 

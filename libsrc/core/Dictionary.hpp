@@ -113,6 +113,11 @@ template <> long Dictionary::get<long>(std::string_view key) const;
 template <> bool Dictionary::get<bool>(std::string_view key) const;
 template <> std::string Dictionary::get<std::string>(std::string_view key) const;
 
+//- "; did you mean 'X'?" for the valid name X nearest to `name` (edit
+//  distance, ignoring case, at most a third of its length and at least 2),
+//  or "" when none is near: appended to "unknown ..." messages.
+std::string didYouMean(const std::string& name, const std::vector<std::string>& valid);
+
 extern template Eigen::Matrix<double, 2, 1> Dictionary::getVector<2>(std::string_view) const;
 extern template std::vector<Eigen::Matrix<double, 2, 1>> Dictionary::getVectorList<2>(std::string_view) const;
 extern template std::vector<Eigen::Matrix<double, 3, 1>> Dictionary::getVectorList<3>(std::string_view) const;

@@ -41,7 +41,7 @@ public:
 
     const Factory& lookup(const std::string& name, const Dictionary& dict, const Entry& where) const {
         if (const Factory* f = find(name)) return *f;
-        dict.fatal(where, "unknown " + singular() + " '" + name + "'\n" + validList());
+        dict.fatal(where, "unknown " + singular() + " '" + name + "'" + didYouMean(name, names()) + "\n" + validList());
     }
 
     std::vector<std::string> names() const {
@@ -90,7 +90,7 @@ inline void checkName(const Dictionary& dict, const Entry& where, const std::str
     std::string list = "Valid " + plural + " are:";
     for (const auto& v : valid) list += " " + v;
     if (valid.empty()) list += " (none: load " + library + " in system/controlDict libs)";
-    dict.fatal(where, "unknown " + what + " '" + name + "'\n" + list);
+    dict.fatal(where, "unknown " + what + " '" + name + "'" + didYouMean(name, {valid.begin(), valid.end()}) + "\n" + list);
 }
 
 //- Registers at static-initialisation time of the library that defines it.

@@ -45,7 +45,7 @@ expectError "unknown keyword" "system/msphSchemes:16: CFLnumber: unknown keyword
 
 fresh
 sed -i 's/^kernel            cubicSpline;/kernel            cubicSplin;/' system/msphSchemes
-expectError "unknown kernel" "system/msphSchemes:9: kernel: unknown kernel 'cubicSplin'" \
+expectError "unknown kernel" "system/msphSchemes:9: kernel: unknown kernel 'cubicSplin'; did you mean 'cubicSpline'?" \
     "Valid kernels are: cubicSpline quinticSpline wendlandC2" msphFoam
 
 fresh
@@ -131,6 +131,11 @@ fresh
 echo "densityDiffusion { type deltaSPH; }" >> system/msphSchemes
 expectError "unknown density diffusion" "system/msphSchemes:18: type: unknown density diffusion 'deltaSPH'" \
     "Valid density diffusions are: fourtakas molteniColagrossi none" msphFoam
+
+fresh
+echo "writeIntervall 0.1;" >> system/controlDict
+expectError "misspelt keyword" "system/controlDict:13: writeIntervall: unknown keyword 'writeIntervall'; did you mean 'writeInterval'?" \
+    "Valid keywords are:" msphFoam
 
 fresh
 echo "stopAt later;" >> system/controlDict

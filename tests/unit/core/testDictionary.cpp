@@ -111,11 +111,14 @@ TEST(Dictionary, TypedLookupErrors) {
     EXPECT_EQ(firstLine(errorOf([&] { d.get<double>("s"); })), "file:6: s: expected a number, found a dictionary");
 }
 
-TEST(Dictionary, UnknownKeywordListsTheValidOnes) {
+TEST(Dictionary, UnknownKeywordListsTheValidOnesAndTheNearestOne) {
     const Dictionary d = Dictionary::parse("FoamFile { version 2.0; }\nkernel cubicSpline;\nkernal x;\n", "msphSchemes");
     const std::string e = errorOf([&] { d.checkKeys({"kernel", "CFL"}); });
-    EXPECT_EQ(firstLine(e), "msphSchemes:3: kernal: unknown keyword 'kernal'");
+    EXPECT_EQ(firstLine(e), "msphSchemes:3: kernal: unknown keyword 'kernal'; did you mean 'kernel'?");
     EXPECT_NE(e.find("Valid keywords are: CFL kernel"), std::string::npos) << e;
+    // nothing near: no suggestion
+    const Dictionary far = Dictionary::parse("timeStepper x;\n", "msphSchemes");
+    EXPECT_EQ(firstLine(errorOf([&] { far.checkKeys({"kernel", "CFL"}); })), "msphSchemes:1: timeStepper: unknown keyword 'timeStepper'");
     EXPECT_NO_THROW(Dictionary::parse("kernel x;", "f").checkKeys({"kernel"}));
 }
 
