@@ -34,7 +34,6 @@ public:
     explicit NeighbourList(double skin = 0) : skin_(skin) {}
 
     void setSkin(double skin) { skin_ = skin; }
-    double skin() const { return skin_; }
 
     //- Whether every pair within `support` [m] of the current positions is
     //  listed (false before the first build).
@@ -82,9 +81,6 @@ public:
         cells_.forEachCandidateNear(p, f);
     }
 
-    std::size_t size(std::size_t a) const { return start_[a + 1] - start_[a]; }
-    std::size_t entries() const { return b_.size(); }
-    double radius() const { return radius_; }
     long builds() const { return builds_; }
     //- Bytes held per particle (list, offsets, cells, positions at the build).
     double bytesPerParticle() const {
