@@ -6,6 +6,7 @@ end_line(text): (steps, particles, wall time, particle-steps/s) of msphFoam's En
 read_field(path): a particle field file, ascii or binary (OpenFOAM layout), as a numpy array.
 latest_time(case): the name of the case's latest time directory.
 fluid_past_walls(case, time, lower, upper, dx): fluid particles beyond the first row of wall particles.
+write_results(path, error_name, rows) / read_results(path): a comparison's cost and error per run (csv).
 """
 import os
 import re
@@ -70,3 +71,26 @@ def fluid_past_walls(case, time, lower, upper, dx):
     fluid = read_field(os.path.join(particles, "type")) == 0
     out = np.any((x < np.asarray(lower) - dx / 2) | (x > np.asarray(upper) + dx / 2), axis=1)
     return int(np.sum(fluid & out))
+
+
+RESULT_COLUMNS = ["method", "dx", "steps", "particles", "wall_s", "error"]
+
+
+def write_results(path, error_name, rows):
+    """rows: (method, dx, steps, particles, wall time [s], error); the error's name goes in a comment line."""
+    with open(path, "w") as f:
+        f.write(f"# error: {error_name}\n" + ",".join(RESULT_COLUMNS) + "\n")
+        for method, dx, steps, particles, wall, error in rows:
+            f.write(f"{method},{dx:.9g},{steps},{particles},{wall:.3f},{error:.6g}\n")
+
+
+def read_results(path):
+    """(error name, list of dicts with RESULT_COLUMNS) of a file write_results wrote."""
+    lines = open(path).read().splitlines()
+    name = lines[0].split(":", 1)[1].strip()
+    rows = []
+    for line in lines[2:]:
+        v = line.split(",")
+        rows.append({"method": v[0], "dx": float(v[1]), "steps": int(v[2]), "particles": int(v[3]),
+                     "wall_s": float(v[4]), "error": float(v[5])})
+    return name, rows

@@ -1,4 +1,4 @@
-# Benchmarks: built with the project, run by hand or by runBenchmarks.sh,
+# Benchmarks: built with the project, run by hand or by tests/bench/Allbench,
 # never as tests.
 find_package(benchmark REQUIRED)
 add_executable(benchInteractionPass benchInteractionPass.cpp)
