@@ -47,7 +47,9 @@ def main():
         results = os.path.join(out, "results.csv")
         if not os.path.exists(results):
             sys.exit(f"workPrecision: {case}'s comparison wrote no {results}")
-        tables[case] = msphRun.read_results(results)
+        name, rows = msphRun.read_results(results)
+        order = list(dict.fromkeys(r["method"] for r in rows))
+        tables[case] = name, sorted(rows, key=lambda r: (order.index(r["method"]), -r["dx"]))
 
     lines = [f"# Work-precision, {os.cpu_count()} cores", ""]
     for case in cases:

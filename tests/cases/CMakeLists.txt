@@ -28,6 +28,17 @@ endforeach()
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
 msph_case_test(case.signals signals.sh)
 
+# Stability stress tests of the four methods (tests/cases/stress.py): a short
+# version of each in the default suite, the full ones behind the label
+# 'stress' (./Alltest -stress, about 30 minutes on 2 cores).
+foreach(test stillWater3D violentImpact stabilityMap)
+  add_test(NAME case.stress.${test}.short COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stress.py ${test} --short)
+  set_tests_properties(case.stress.${test}.short PROPERTIES ENVIRONMENT "${msph_case_env}" LABELS case TIMEOUT 1800)
+  add_test(NAME stress.${test}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stress.py ${test} --out ${CMAKE_BINARY_DIR}/stress/${test})
+  set_tests_properties(stress.${test} PROPERTIES ENVIRONMENT "${msph_case_env}" LABELS stress TIMEOUT 7200)
+endforeach()
+
 # Long validation runs (./Alltest -validation): the method comparison behind
 # the README's tables, about 6 minutes on 2 cores.
 add_test(NAME validation.damBreak2D.compareMethods

@@ -84,6 +84,10 @@ echo "fluid { column { max (0.05715 0.1143 0.1); } }" >> system/blockParticlesDi
 expectError "3D vector in a 2D case" "system/blockParticlesDict:13: max: expected a vector of 2 numbers" "" blockParticles
 
 fresh
+echo "fluid { column { U (10); } }" >> system/blockParticlesDict
+expectError "initial velocity of 1 component in a 2D case" "system/blockParticlesDict:13: U: expected a vector of 2 numbers" "" blockParticles
+
+fresh
 printf 'FoamFile { version 2.0; format ascii; class scalarField; object rho; }\n288\n(\n1000\n1000\n)\n' > 0/particles/rho
 expectError "truncated particle file" "0/particles/rho:6: expected 288 values, found only 2" "" msphFoam
 

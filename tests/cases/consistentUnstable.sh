@@ -23,7 +23,7 @@ expectBlowUp() {
     set -e
     [ "$rc" = 0 ] && fail "$what: ran to the end: revisit the tutorial's settings"
     [ "$rc" = 2 ] || fail "$what: exit status $rc, expected 2 (blow-up)"
-    grep -q "more than 30% from rho0\|left the domain\|non-finite\|collapsed" log.msphFoam ||
+    grep -q "density out of range\|out of the domain\|non-finite value\|collapsing time step" log.msphFoam ||
         fail "$what: stopped without the expected diagnosis: $(tail -n 3 log.msphFoam)"
     last=$(sed -n 's/.*The last good state was written to \(.*\)$/\1/p' log.msphFoam)
     [ -n "$last" ] && [ -f "$last/particles/rho" ] || fail "$what: no last good state written"

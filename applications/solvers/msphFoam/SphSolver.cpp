@@ -195,19 +195,25 @@ std::string SphSolver<dim>::checkHealth() const {
         if (problem(b)) a = std::min(a, b);
     if (a == n) return {};
 
-    char buf[256];
+    // The diagnosis names the particle and its position (the step and time are in the caller's message).
+    char at[96];
+    if constexpr (dim == 2) std::snprintf(at, sizeof at, " at (%g %g)", P_.x[a][0], P_.x[a][1]);
+    else std::snprintf(at, sizeof at, " at (%g %g %g)", P_.x[a][0], P_.x[a][1], P_.x[a][2]);
+    char buf[320];
     const auto id = static_cast<long long>(P_.id[a]);
     const int what = problem(a);
     if (what == 1)
-        std::snprintf(buf, sizeof buf, "particle %lld has a non-finite position, velocity or density", id);
+        std::snprintf(buf, sizeof buf, "non-finite value: particle %lld%s has a non-finite position, velocity or density",
+                      id, at);
     else if (what == 2)
         std::snprintf(buf, sizeof buf,
-                      "fluid particle %lld has density %g, more than 30%% from rho0 = %g (time step too large, "
-                      "or c0 too small for the flow?)",
-                      id, P_.rho[a], s_.rho0);
+                      "density out of range: fluid particle %lld%s has density %g, more than 30%% from rho0 = %g "
+                      "(time step too large, or c0 too small for the flow?)",
+                      id, at, P_.rho[a], s_.rho0);
     else
-        std::snprintf(buf, sizeof buf, "fluid particle %lld left the domain (crossed a wall?) at component %d = %g", id,
-                      what - 3, P_.x[a][what - 3]);
+        std::snprintf(buf, sizeof buf,
+                      "out of the domain: fluid particle %lld%s left the domain (crossed a wall?) along component %d",
+                      id, at, what - 3);
     return buf;
 }
 
@@ -294,7 +300,7 @@ void SphSolver<dim>::run() {
 
         std::string problem = checkHealth();
         if (problem.empty() && dt < 1e-4 * dtFirst && state_.time < nextWrite)
-            problem = "the time step collapsed to " + std::to_string(dt) + " s (from " + std::to_string(dtFirst) + " s)";
+            problem = "collapsing time step: dt fell to " + std::to_string(dt) + " s (from " + std::to_string(dtFirst) + " s)";
         if (!problem.empty()) {
             P_.x = x0_;
             P_.u = u0_;

@@ -7,6 +7,7 @@
 //   fluid                            // lattices at (i + 1/2) dx from the faces
 //   {
 //       column { type box; min (0 0); max (0.05715 0.1143); }
+//       jet    { type box; min (0.2 0.05); max (0.25 0.07); U (10 0); }   // optional initial velocity [m/s]
 //   }
 //   walls                            // the box's inner faces are the wall faces
 //   {
@@ -31,6 +32,7 @@ template <int dim>
 struct FluidBlock {
     Vector<dim> min, max;
     double top;  // height of the still surface along -g
+    Vector<dim> U = Vector<dim>::Zero();
 };
 
 template <int dim>
@@ -66,15 +68,16 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
     const Dictionary& fluidDict = dict.subDict("fluid");
     for (const Entry& e : fluidDict.entries()) {
         if (!e.isDict()) fluidDict.fatal(e, "expected a block dictionary '{ type box; min ...; max ...; }'");
-        e.dict->checkKeys({"type", "min", "max"});
+        e.dict->checkKeys({"type", "min", "max", "U"});
         FluidBlock<dim> b;
         readBox(*e.dict, b.min, b.max);
+        if (e.dict->found("U")) b.U = e.dict->getVector<dim>("U");
         b.top = topOf(b.min, b.max);
         blocks.push_back(b);
         const double top = b.top;
         for (const auto& x : fillBox<dim>(b.min, b.max, dx)) {
             const double depth = top - up.dot(x);
-            P.add(x, Vector<dim>::Zero(), props.eos.density(rho0 * gMag * depth), mass, fluid);
+            P.add(x, b.U, props.eos.density(rho0 * gMag * depth), mass, fluid);
         }
     }
 
