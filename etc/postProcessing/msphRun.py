@@ -2,6 +2,7 @@
 
 env(project, threads): the environment with the installed applications on PATH.
 run(case, app, environment): runs APP -case CASE into CASE/log.APP; (ok, log text).
+run_status(case, app, environment, timeout): the same, (exit status or None past the timeout, log text).
 end_line(text): (steps, particles, wall time, particle-steps/s) of msphFoam's End line, or None.
 read_field(path): a particle field file, ascii or binary (OpenFOAM layout), as a numpy array.
 latest_time(case): the name of the case's latest time directory.
@@ -26,10 +27,20 @@ def env(project, threads=None):
 
 
 def run(case, app, environment):
+    rc, text = run_status(case, app, environment)
+    return rc == 0, text
+
+
+def run_status(case, app, environment, timeout=None):
+    """Runs APP -case CASE into CASE/log.APP: (exit status, log text); None for the status past `timeout` s."""
     log_path = os.path.join(case, "log." + app)
-    with open(log_path, "w") as log:
-        r = subprocess.run([app, "-case", case], stdout=log, stderr=subprocess.STDOUT, env=environment)
-    return r.returncode == 0, open(log_path).read()
+    try:
+        with open(log_path, "w") as log:
+            rc = subprocess.run([app, "-case", case], stdout=log, stderr=subprocess.STDOUT, env=environment,
+                                timeout=timeout).returncode
+    except subprocess.TimeoutExpired:
+        rc = None
+    return rc, open(log_path).read()
 
 
 def end_line(text):

@@ -33,7 +33,6 @@ import argparse
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -81,14 +80,9 @@ def run(case):
     'ran', 'caught' (exit 2 with a listed diagnosis and the last good state written) or 'FAILED'."""
     env = msphRun.env(PROJECT, threads=1)
     for app in ("blockParticles", "msphFoam"):
-        log_path = os.path.join(case, "log." + app)
-        try:
-            with open(log_path, "w") as log:
-                rc = subprocess.run([app, "-case", case], stdout=log, stderr=subprocess.STDOUT, env=env,
-                                    timeout=TIMEOUT).returncode
-        except subprocess.TimeoutExpired:
-            return "FAILED", f"{app} hung (over {TIMEOUT} s)", ""
-        text = open(log_path).read()
+        rc, text = msphRun.run_status(case, app, env, TIMEOUT)
+        if rc is None:
+            return "FAILED", f"{app} hung (over {TIMEOUT} s)", text
         if app == "blockParticles" and rc != 0:
             return "FAILED", "blockParticles: " + text.strip().splitlines()[-1], text
     if rc == 0 and msphRun.end_line(text):
