@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <sstream>
 #include <iostream>
 
@@ -85,7 +86,15 @@ int Application::run(const std::function<int()>& body) const {
     } catch (const FatalError& e) {
         return report(e, e.status());
     } catch (const std::filesystem::filesystem_error& e) {  // a directory that cannot be made or renamed
-        return report(e, FatalError::ioFailure);
+        // The path first, as every error names its file: "PATH: cannot create directories: Permission denied"
+        // rather than the library's "filesystem error: cannot create directories: Permission denied [PATH]".
+        const std::string prefix = "filesystem error: ", cause = e.code().message();
+        std::string what = e.what();
+        if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+        if (const auto k = what.find(": " + cause); k != std::string::npos) what.resize(k);
+        std::string message = e.path1().string() + ": " + what + ": " + cause;
+        if (!e.path2().empty()) message += " (to " + e.path2().string() + ")";
+        return report(std::runtime_error(message), FatalError::ioFailure);
     } catch (const std::exception& e) {
         return report(e, FatalError::inputError);
     }

@@ -34,13 +34,15 @@ std::vector<std::string> Time::timeDirectories(const std::string& caseDir) {
     return names;
 }
 
-Time::Time(const Dictionary& dict, const std::string& caseDir) {
+Time::Time(const Dictionary& dict, const std::string& caseDir, Start start) {
     if (dict.found("timeFormat") && dict.get<std::string>("timeFormat") != "general")
         dict.fatal(dict.entry("timeFormat"), "expected general, found '" + dict.get<std::string>("timeFormat") + "'");
     timePrecision_ = dict.getOrDefault<int>("timePrecision", 6);
     if (timePrecision_ < 1 || timePrecision_ > 17) dict.fatal(dict.entry("timePrecision"), "expected 1 to 17");
     const std::string startFrom = dict.getOrDefault<std::string>("startFrom", "startTime");
-    if (startFrom == "startTime") {
+    if (startFrom != "startTime" && startFrom != "latestTime")
+        dict.fatal(dict.entry("startFrom"), "expected startTime or latestTime, found '" + startFrom + "'");
+    if (startFrom == "startTime" || start == Start::atStartTime) {
         startTime_ = dict.getOrDefault<double>("startTime", 0.0);
         startName_ = timeName(startTime_);
     } else if (startFrom == "latestTime") {
@@ -48,8 +50,6 @@ Time::Time(const Dictionary& dict, const std::string& caseDir) {
         if (dirs.empty()) dict.fatal(dict.entry("startFrom"), "latestTime: the case has no time directory with particles/");
         startName_ = dirs.back();
         startTime_ = std::strtod(startName_.c_str(), nullptr);
-    } else {
-        dict.fatal(dict.entry("startFrom"), "expected startTime or latestTime, found '" + startFrom + "'");
     }
     if (dict.found("writeControl") && dict.get<std::string>("writeControl") != "adjustableRunTime" &&
         dict.get<std::string>("writeControl") != "runTime")

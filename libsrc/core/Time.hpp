@@ -21,7 +21,10 @@ namespace msph {
 
 class Time {
 public:
-    Time(const Dictionary& controlDict, const std::string& caseDir);
+    //- Where a run starts: startFrom's choice, or startTime whatever startFrom says
+    //  (a pre-processor, as OpenFOAM's blockMesh, writes the start time).
+    enum class Start { fromControlDict, atStartTime };
+    Time(const Dictionary& controlDict, const std::string& caseDir, Start start = Start::fromControlDict);
 
     //- Numeric time directories of a case holding particles/, ascending.
     static std::vector<std::string> timeDirectories(const std::string& caseDir);

@@ -159,6 +159,15 @@ fresh
 echo "startFrom middle;" >> system/controlDict
 expectError "unknown startFrom" "system/controlDict:13: startFrom: expected startTime or latestTime, found 'middle'" "" msphFoam
 
+# Not bad input: as OpenFOAM's blockMesh, blockParticles writes the start time
+# whatever startFrom says, so a case set to continue can be built first.
+fresh
+rm -rf 0
+echo "startFrom latestTime;" >> system/controlDict
+blockParticles > "$scratch/stdout" 2>&1 || fail "blockParticles refused startFrom latestTime: $(head -n 1 "$scratch/stdout")"
+[ -f 0/particles/rho ] || fail "blockParticles with startFrom latestTime wrote no 0/"
+echo "ok: blockParticles with startFrom latestTime writes 0/"
+
 fresh
 echo "writeInterval 0;" >> system/controlDict
 expectError "zero writeInterval" "system/controlDict:13: writeInterval: must be positive, found 0" "" msphFoam
@@ -234,6 +243,20 @@ status=3 expectError "disk full during a write" "particles/positions: write fail
     bash -c "trap '' XFSZ; ulimit -f 8; exec msphFoam > /dev/null"
 [ -z "$(ls -A | grep -E '^\.?0\.0.*writing|^0\.0')" ] || fail "disk full: a time directory was left behind: $(ls -A)"
 [ "$(cat 0/particles/* | md5sum)" = "$before" ] || fail "disk full: the start time's files changed"
+
+# An unwritable case (run as an unprivileged user where the tests run as
+# root, who may write anywhere): the message names the directory and the cause.
+fresh
+if [ "$(id -u)" = 0 ] && id nobody > /dev/null 2>&1 && command -v su > /dev/null; then
+    chmod -R a+rX "$scratch" && chmod -R a-w .
+    status=3 expectError "unwritable case" "postProcessing/front/0: cannot create directories: Permission denied" "" \
+        su nobody -s /bin/bash -c "$(command -v msphFoam) -case $PWD"
+    chmod -R u+w .
+elif [ "$(id -u)" != 0 ]; then
+    chmod -R a-w .
+    status=3 expectError "unwritable case" "postProcessing/front/0: cannot create directories: Permission denied" "" msphFoam
+    chmod -R u+w .
+fi
 
 fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .

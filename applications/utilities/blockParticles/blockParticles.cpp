@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
         msph::Arguments args;
         if (!app.parse(argc, argv, args)) return 0;
         const msph::Dictionary controlDict = app.openCase(args);
-        const msph::Time runTime(controlDict, args.caseDir);
+        const msph::Time runTime(controlDict, args.caseDir, msph::Time::Start::atStartTime);  // as blockMesh
         const msph::Dictionary dict = msph::Dictionary::read(args.path("system/blockParticlesDict"));
         const int dim = dict.get<int>("dimension");
         if (dim == 2) msph::build<2>(args, dict, runTime);
