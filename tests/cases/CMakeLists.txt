@@ -27,6 +27,8 @@ foreach(method SPH mSPH-T-K)
 endforeach()
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
 msph_case_test(case.signals signals.sh)
+msph_case_test(case.paraview paraview.sh)   # skipped without ParaView (Debian's paraview, python3-paraview)
+set_tests_properties(case.paraview PROPERTIES SKIP_RETURN_CODE 77)
 
 # Stability stress tests of the four methods (tests/cases/stress.py): a short
 # version of each in the default suite, the full ones behind the label

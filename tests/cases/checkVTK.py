@@ -10,24 +10,14 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
+sys.path.insert(0, os.path.join(os.environ["MSPH_PROJECT_DIR"], "etc", "postProcessing"))
+import msphRun  # noqa: E402
+
 
 def read_field(path):
-    """An ascii or binary mSPH field file as an (n, components) array."""
-    raw = open(path, "rb").read()
-    head_end = raw.index(b"}") + 1
-    head = raw[:head_end].decode()
-    cls = head.split("class")[1].split(";")[0].strip()
-    binary = "binary" in head.split("format")[1].split(";")[0]
-    comps = {"scalarField": 1, "labelField": 1, "vector2DField": 2, "vectorField": 3}[cls]
-    rest = raw[head_end:].lstrip()
-    count_end = rest.index(b"(")
-    n = int(rest[:count_end])
-    body = rest[count_end + 1:]
-    if binary:
-        dtype = np.int64 if cls == "labelField" else np.float64
-        return np.frombuffer(body[: n * comps * 8], dtype=dtype).astype(float).reshape(n, comps)
-    text = body.decode().replace("(", " ").replace(")", " ")
-    return np.array(text.split(), dtype=float)[: n * comps].reshape(n, comps)
+    """A field file as an (n, components) array."""
+    values = msphRun.read_field(path)
+    return values.reshape(len(values), -1).astype(float)
 
 
 def main(case):
