@@ -3,8 +3,8 @@
 #include "core/Dictionary.hpp"
 #include "core/FieldIO.hpp"
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <numeric>
 
@@ -19,12 +19,30 @@ int readDimension(const std::string& caseDir, const std::string& timeName) {
     return dim;
 }
 
+namespace {
+const std::string writingSuffix = ".writing";
+}
+
+std::vector<std::string> removeInterruptedWrites(const std::string& caseDir) {
+    std::vector<std::string> removed;
+    if (!fs::is_directory(caseDir)) return removed;
+    for (const auto& d : fs::directory_iterator(caseDir)) {
+        const std::string name = d.path().filename().string();
+        if (d.is_directory() && name.size() > 1 + writingSuffix.size() && name[0] == '.' &&
+            name.ends_with(writingSuffix))
+            removed.push_back(name);
+    }
+    std::sort(removed.begin(), removed.end());
+    for (const std::string& name : removed) fs::remove_all(fs::path(caseDir) / name);
+    return removed;
+}
+
 template <int dim>
 void writeTimeDirectory(const std::string& caseDir, const std::string& timeName, const ParticleSet<dim>& ps,
                         const std::vector<double>& p, const TimeState& state, bool binary, int precision,
                         const CarriedState<dim>& carried) {
     const fs::path final = fs::path(caseDir) / timeName;
-    const fs::path tmp = fs::path(caseDir) / ("." + timeName + ".writing");
+    const fs::path tmp = fs::path(caseDir) / ("." + timeName + writingSuffix);
     fs::remove_all(tmp);
     // a write that fails (a full disk) leaves no partial directory behind
     struct RemoveUnlessRenamed {

@@ -35,6 +35,11 @@ struct TimeState {
 //- The dimension recorded in <case>/<time>/uniform/time.
 int readDimension(const std::string& caseDir, const std::string& timeName);
 
+//- Removes the hidden <case>/.<time>.writing directories a killed run left
+//  half-written (a time directory is written there and then renamed);
+//  returns their names.
+std::vector<std::string> removeInterruptedWrites(const std::string& caseDir);
+
 template <int dim>
 void writeTimeDirectory(const std::string& caseDir, const std::string& timeName, const ParticleSet<dim>& particles,
                         const std::vector<double>& p, const TimeState& state, bool binary, int precision,

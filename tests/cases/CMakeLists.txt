@@ -27,6 +27,7 @@ foreach(method SPH mSPH-T-K)
 endforeach()
 msph_case_test(case.damBreak2D.mSPH-T-K.unstableSettings consistentUnstable.sh)
 msph_case_test(case.signals signals.sh)
+msph_case_test(case.killRestart killRestart.sh)
 msph_case_test(case.paraview paraview.sh)   # skipped without ParaView (Debian's paraview, python3-paraview)
 set_tests_properties(case.paraview PROPERTIES SKIP_RETURN_CODE 77)
 

@@ -263,6 +263,8 @@ void SphSolver<dim>::run() {
     boundary_->correct(P_);
     updateNeighbours(true);
 
+    for (const std::string& name : removeInterruptedWrites(caseDir_))
+        std::cout << "Removed " << name << ": a write that an earlier run did not finish (killed?)\n";
     std::cout << "Particles: " << n << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
               << " m/s, threads = " << omp_get_max_threads() << "\n"
