@@ -5,11 +5,13 @@
 # (every field present, of the right length, its checksum right), the next
 # run must start from the latest one, and it removes the hidden half-written
 # directory a kill during a write leaves (one is planted before the last
-# run, as kills rarely land in a write). The last run goes to the end.
+# run, as kills rarely land in a write). The last run goes on for 0.02 s to
+# its end.
 . "$(dirname "$0")/caseFunctions.sh"
 scratchCase damBreak2D/SPH
-echo "dx 0.00238125;" >> system/blockParticlesDict     # a/24: about 4 s to the end on 2 threads
-printf 'writeInterval 0.002;\nwriteFormat binary;\nstartFrom latestTime;\n' >> system/controlDict
+echo "dx 0.00238125;" >> system/blockParticlesDict     # a/24: about 50 steps per 0.01 s
+# endTime 5: no kill may come after the run's end (20 kills are a few seconds of running)
+printf 'endTime 5;\nwriteInterval 0.002;\nwriteFormat binary;\nstartFrom latestTime;\n' >> system/controlDict
 blockParticles > log.blockParticles || fail "blockParticles"
 
 check='
@@ -46,6 +48,8 @@ done
 # What a kill during a write leaves (a hidden directory, renamed only when
 # complete): the next run removes it and says so.
 mkdir -p .0.5.writing/particles && touch .0.5.writing/particles/positions
+end=$($PYTHON -c "print($(ls -d [0-9]* | sort -g | tail -n 1) + 0.02)")
+echo "endTime $end;" >> system/controlDict
 msphFoam > log.final 2>&1 || fail "the run after 20 kills: $(tail -n 2 log.final)"
 grep -q "^Removed .0.5.writing: a write that an earlier run did not finish" log.final ||
     fail "the run did not report removing .0.5.writing"
