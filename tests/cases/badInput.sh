@@ -245,10 +245,14 @@ status=3 expectError "disk full during a write" "particles/positions: write fail
 [ "$(cat 0/particles/* | md5sum)" = "$before" ] || fail "disk full: the start time's files changed"
 
 # An unwritable case (run as an unprivileged user where the tests run as
-# root, who may write anywhere): the message names the directory and the cause.
+# root, who may write anywhere; skipped where that user cannot reach the
+# installation, e.g. a checkout in a private directory): the message names
+# the directory and the cause.
 fresh
-if [ "$(id -u)" = 0 ] && id nobody > /dev/null 2>&1 && command -v su > /dev/null; then
-    chmod -R a+rX "$scratch" && chmod -R a-w .
+chmod -R a+rX "$scratch"
+if [ "$(id -u)" = 0 ] && id nobody > /dev/null 2>&1 && command -v su > /dev/null &&
+    su nobody -s /bin/bash -c "$(command -v msphFoam) -help && test -r $PWD/system/controlDict" > /dev/null 2>&1; then
+    chmod -R a-w .
     status=3 expectError "unwritable case" "postProcessing/front/0: cannot create directories: Permission denied" "" \
         su nobody -s /bin/bash -c "$(command -v msphFoam) -case $PWD"
     chmod -R u+w .
@@ -256,6 +260,8 @@ elif [ "$(id -u)" != 0 ]; then
     chmod -R a-w .
     status=3 expectError "unwritable case" "postProcessing/front/0: cannot create directories: Permission denied" "" msphFoam
     chmod -R u+w .
+else
+    echo "skipped: unwritable case (as root, and user nobody cannot run $(command -v msphFoam) on the case)"
 fi
 
 fresh
