@@ -47,13 +47,31 @@ void writeVtu(const std::string& path, const std::vector<double>& points, const 
     if (writer->Write() != 1) fatalIO(path, "VTK could not write this file");
 }
 
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += ch;  // UTF-8 passes through
+        }
+    }
+    return out + "\"";
+}
+
 void writeSeries(const std::string& path, const std::vector<std::pair<std::string, double>>& files) {
     std::string s = "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-    char buf[512];
     for (std::size_t i = 0; i < files.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "    { \"name\" : \"%s\", \"time\" : %.10g }%s\n", files[i].first.c_str(),
-                      files[i].second, i + 1 < files.size() ? "," : "");
-        s += buf;
+        char time[32];
+        std::snprintf(time, sizeof time, "%.17g", files[i].second);
+        s += "    { \"name\" : " + jsonString(files[i].first) + ", \"time\" : " + time + " }" +
+             (i + 1 < files.size() ? ",\n" : "\n");
     }
     s += "  ]\n}\n";
     writeFileAtomic(path, s);
