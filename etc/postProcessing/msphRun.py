@@ -5,7 +5,7 @@ run(case, app, environment): runs APP -case CASE into CASE/log.APP; (ok, log tex
 run_status(case, app, environment, timeout): the same, (exit status or None past the timeout, log text).
 end_line(text): (steps, particles, wall time, particle-steps/s) of msphFoam's End line, or None.
 read_field(path): a particle field file, ascii or binary (OpenFOAM layout), as a numpy array.
-latest_time(case): the name of the case's latest time directory.
+time_names(case) / latest_time(case): the case's time directories in time order / the latest one.
 fluid_past_walls(case, time, lower, upper, dx): fluid particles beyond the first row of wall particles.
 write_results(path, error_name, rows) / read_results(path): a comparison's cost and error per run (csv).
 """
@@ -69,9 +69,14 @@ def read_field(path):
     return values.reshape(n, comps) if comps > 1 else values
 
 
+def time_names(case):
+    """The names of the case's time directories, in time order."""
+    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and os.path.isdir(os.path.join(case, d))),
+                  key=float)
+
+
 def latest_time(case):
-    times = [d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and os.path.isdir(os.path.join(case, d))]
-    return max(times, key=float)
+    return time_names(case)[-1]
 
 
 def fluid_past_walls(case, time, lower, upper, dx):

@@ -101,10 +101,6 @@ def run(case):
     return "caught", f"{diagnosis} at t = {float(t.group(1)):.3g} s" if t else diagnosis, text
 
 
-def times(case):
-    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d)), key=float)
-
-
 def fluid_fields(case, time):
     d = os.path.join(case, time, "particles")
     fluid = msphRun.read_field(os.path.join(d, "type")) == 0
@@ -113,11 +109,11 @@ def fluid_fields(case, time):
 
 
 def max_density_error(case):
-    return max(float(np.max(np.abs(fluid_fields(case, t)["rho"] / RHO0 - 1))) for t in times(case))
+    return max(float(np.max(np.abs(fluid_fields(case, t)["rho"] / RHO0 - 1))) for t in msphRun.time_names(case))
 
 
 def max_past_walls(case, lower, upper, dx):
-    return max(msphRun.fluid_past_walls(case, t, lower, upper, dx) for t in times(case))
+    return max(msphRun.fluid_past_walls(case, t, lower, upper, dx) for t in msphRun.time_names(case))
 
 
 def energy(case, time, c0, g):
@@ -160,7 +156,7 @@ def still_water_3d(method, root, short):
     r["speed"] = float(np.max(noise[:, 6])) / np.sqrt(G * d)
     r["interior"] = float(np.mean(noise[last, 2])) / (RHO0 * G * d)
     r["past"] = max_past_walls(case, (0, 0, 0), (L, L, np.inf), dx)
-    ts = times(case)
+    ts = msphRun.time_names(case)
     E0 = energy(case, ts[0], c0, (0, 0, -G))
     r["drift"] = (energy(case, ts[-1], c0, (0, 0, -G)) - E0) / (RHO0 * L * L * d * G * d)
     # The short version (0.5 s) checks what must hold from the start: no blow-up, no fluid through a wall.
@@ -209,13 +205,13 @@ def violent_impact(job, root, short):
         f"rho0 {RHO0};\ng (0 -{G});\nequationOfState {{ type tait; c0 {c0:.6g}; }}\n",
         f"endTime {end};\nwriteInterval {end / 20};\n")
     outcome, detail, text = run(case)
-    if kind == "jet" and times(case) and not np.allclose(fluid_fields(case, times(case)[0])["u"], (10, 0)):
+    if kind == "jet" and msphRun.time_names(case) and not np.allclose(fluid_fields(case, msphRun.time_names(case)[0])["u"], (10, 0)):
         outcome, detail = "FAILED", "the start time's U is not the block's U (10 0)"
     r = {"method": method, "kind": kind, "tutorial": tutorial, "c0": c0, "end": end, "outcome": outcome,
          "detail": detail}
     if outcome == "ran":
         r["steps"], r["particles"], r["wall"], _ = msphRun.end_line(text)
-    if times(case):
+    if msphRun.time_names(case):
         r["past"] = max_past_walls(case, (0, 0), (TANK[0], np.inf if kind == "tallColumn" else height), dx)
         r["rho"] = max_density_error(case)
     # The wall tutorials' settings must hold; the paper's (damBreak2D's) may be caught, never crash.
@@ -254,7 +250,7 @@ def stability_run(job, root, short):
         fh.write("writeFormat binary;\nlogInterval 100000;\n")
     outcome, detail, text = run(case)
     r = {"method": method, "cfl": cfl, "c0": f, "outcome": outcome, "detail": detail}
-    if times(case):
+    if msphRun.time_names(case):
         r["rho"] = max_density_error(case)
     if outcome == "ran":
         r["steps"], r["particles"], r["wall"], _ = msphRun.end_line(text)
