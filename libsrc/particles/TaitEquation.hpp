@@ -23,6 +23,13 @@ struct TaitEquation {
         const double r = rho / rho0;
         return c0 * r * r * r;
     }
+    //- Internal energy per unit mass relative to rho0 [J/kg]:
+    //  e(rho) = int_rho0^rho P / rho'^2 drho' = B [(r^6 - 1) / (6 rho0) + 1/rho - 1/rho0], r = rho/rho0
+    //  (what the pressure's work on compression stores; d e / d rho = P / rho^2).
+    double internalEnergy(double rho) const {
+        const double r = rho / rho0, r2 = r * r, r6 = r2 * r2 * r2;
+        return B * ((r6 - 1) / (6 * rho0) + 1 / rho - 1 / rho0);
+    }
     //- The inverse: the density at pressure p.
     double density(double p) const { return rho0 * std::pow(1 + p / B, 1.0 / 7.0); }
 };

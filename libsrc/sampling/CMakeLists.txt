@@ -1,1 +1,1 @@
-msph_library(msphSampling SOURCES SurgeFront.cpp SampleFile.cpp Probes.cpp Gauges.cpp HydrostaticDeviation.cpp LINK msphParticles)
+msph_library(msphSampling SOURCES SurgeFront.cpp SampleFile.cpp Probes.cpp Gauges.cpp HydrostaticDeviation.cpp EnergyBudget.cpp LINK msphParticles)

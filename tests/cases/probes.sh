@@ -23,6 +23,7 @@ levels
 // of about 0.2, below the default minFluidFraction 0.5
 surface { type probes; probeLocations ((0.028 0.1173)); }
 surfaceAny { type probes; probeLocations ((0.028 0.1173)); minFluidFraction 0; }
+energy { type energy; }
 DICT
 blockParticles > log.blockParticles
 msphFoam > log.msphFoam 2>&1 || fail "msphFoam: $(tail -n 3 log.msphFoam)"
@@ -64,6 +65,33 @@ assert h[0.0][2] == 0, h[0.0]                            # dry floor
 wet, anyFluid = rows('postProcessing/surface/0/p')[0.0][0], rows('postProcessing/surfaceAny/0/p')[0.0][0]
 assert np.isnan(wet) and np.isfinite(anyFluid), (wet, anyFluid)   # the fraction threshold, and 0 keeps any fluid
 print(f'probeSample matches the in-run function objects at {n} (field, time) pairs; column height at t = 0: {h[0.0][0]:.5f} m')
+
+# energy: the same in the run and in probeSample, and equal to the sums over the written particles
+# (kinetic, potential -m g.x, Tait internal energy B [(r^6 - 1)/(6 rho0) + 1/rho - 1/rho0], fluid only)
+import re, sys
+sys.path.insert(0, os.path.join(os.environ['MSPH_PROJECT_DIR'], 'etc', 'postProcessing'))
+import msphRun
+c0 = float(re.search(r'c0\s+([0-9.eE+-]+);', open(os.path.join(os.environ['MSPH_PROJECT_DIR'],
+           'etc/caseDicts/damBreak2D/physicalProperties')).read()).group(1))
+rho0, g = 1000.0, np.array([0, -9.81])
+run, post = rows('run/energy/0/energy'), rows('postProcessing/energy/0/energy')
+assert len(post) == 7, sorted(post)
+for t, v in post.items():
+    r = run[[k for k in run if abs(k - t) < 1e-12][0]]
+    assert np.allclose(r[:4], v[:4], rtol=1e-9), (t, r, v)
+    d = os.path.join(msphRun.time_names('.')[[float(x) for x in msphRun.time_names('.')].index(t)], 'particles')
+    f = msphRun.read_field(os.path.join(d, 'type')).ravel() == 0
+    m = msphRun.read_field(os.path.join(d, 'mass')).ravel()[f]
+    x, u = msphRun.read_field(os.path.join(d, 'positions'))[f], msphRun.read_field(os.path.join(d, 'U'))[f]
+    rho = msphRun.read_field(os.path.join(d, 'rho')).ravel()[f]
+    B, q = rho0 * c0 * c0 / 7, rho / rho0
+    expect = [np.sum(0.5 * m * np.sum(u * u, axis=1)), -np.sum(m * (x @ g)),
+              np.sum(m * B * ((q ** 6 - 1) / (6 * rho0) + 1 / rho - 1 / rho0))]
+    expect.append(sum(expect))
+    assert np.allclose(v[:4], expect, rtol=1e-8, atol=1e-9 * expect[1]), (t, v, expect)
+assert post[0.0][4] == 0, post[0.0]
+print(f'energy: in-run, probeSample and the particle files agree at {len(post)} times; '
+      f'E(0.06) - E(0) = {post[max(post)][4]:.3g} J/m of {post[0.0][3]:.4g}')
 PY
 
 # Bad probe input: file, line, key on the first line, non-zero exit.
@@ -79,17 +107,17 @@ expectFail() {
     cp probesDict.good system/probesDict
 }
 echo "bad { type probes; probeLocations ((5 0.01)); }" >> system/probesDict
-expectFail "probe outside the domain" "system/probesDict:28: probeLocations: point 0 lies outside the domain (component 0 = 5"
+expectFail "probe outside the domain" "system/probesDict:29: probeLocations: point 0 lies outside the domain (component 0 = 5"
 echo "bad { type probes; probeLocations (); }" >> system/probesDict
-expectFail "empty probe list" "system/probesDict:28: probeLocations: the list is empty"
+expectFail "empty probe list" "system/probesDict:29: probeLocations: the list is empty"
 echo "bad { type probes; fields (p T); probeLocations ((0.1 0.1)); }" >> system/probesDict
-expectFail "unknown probe field" "system/probesDict:28: fields: unknown field 'T'"
+expectFail "unknown probe field" "system/probesDict:29: fields: unknown field 'T'"
 echo "bad { type probes; probeLocations ((0.1 0.1 0.1)); }" >> system/probesDict
-expectFail "3D probe in 2D" "system/probesDict:28: probeLocations: expected a list of vectors"
+expectFail "3D probe in 2D" "system/probesDict:29: probeLocations: expected a list of vectors"
 echo "bad { type probes; probeLocations ((0.1 0.1)); minFluidFraction 1; }" >> system/probesDict
-expectFail "fluid fraction threshold of 1" "system/probesDict:28: minFluidFraction: must lie in [0, 1)"
+expectFail "fluid fraction threshold of 1" "system/probesDict:29: minFluidFraction: must lie in [0, 1)"
 echo "bad { type gauges; }" >> system/probesDict
-expectFail "gauge without locations" "system/probesDict:28: gaugeLocations: keyword 'gaugeLocations' is missing"
+expectFail "gauge without locations" "system/probesDict:29: gaugeLocations: keyword 'gaugeLocations' is missing"
 set +e
 probeSample -time 7 > out 2> err
 rc=$?

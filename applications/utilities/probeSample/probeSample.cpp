@@ -1,5 +1,5 @@
-// probeSample: the function objects of system/probesDict (probes, gauges,
-// surgeFront) run after the run on the written time directories, through the
+// probeSample: the function objects of system/probesDict (probes, gauges, surgeFront,
+// hydrostaticDeviation, energy) run after the run on the written time directories, through the
 // same code msphFoam runs them with (OpenFOAM's postProcess).
 //   -latestTime        only the last time
 //   -time 0.1          one time, or a list/range: '0.1,0.2' or '0.05:0.15'
@@ -61,7 +61,7 @@ int run(const Arguments& args) {
 
 int main(int argc, char** argv) {
     msph::Application app("probeSample",
-                          "Runs the function objects of system/probesDict (probes, gauges, surgeFront) on written times.");
+                          "Runs the function objects of system/probesDict (probes, gauges, surgeFront, hydrostaticDeviation, energy) on written times.");
     app.addTimeOptions();
     app.addOptions()("dict", boost::program_options::value<std::string>(), "function-object dictionary (default system/probesDict)");
     return app.run([&] {

@@ -97,3 +97,44 @@ TEST(VariableSmoothingLength, MatchesConstantHAtTheSameDensity) {
         EXPECT_NEAR(ov.limits.dtCFL, of.limits.dtCFL, 1e-12);
     }
 }
+
+namespace {
+
+// The power balance of the pressure forces against the continuity equation
+// (what keeps an inviscid run's total energy constant): with no viscosity,
+// no XSPH and uniform density, the kinetic power of the pressure forces,
+// sum_a m_a u_a . du_a/dt, must equal minus the internal one,
+// sum_a m_a (p_a / rho_a^2) drho_a/dt. Returns (their sum, sum of |terms|).
+std::pair<double, double> pressurePowerBalance(const std::string& correction, Momentum momentum) {
+    Patch<2> patch(14, 0.25, 7);
+    patch.s.momentum = momentum;
+    patch.s.xsphEpsilon = 0;
+    std::mt19937 gen(9);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        patch.P.u[a] = Vector<2>(u(gen), u(gen));
+        patch.p[a] = 2000 * (1 + u(gen));
+    }
+    auto pass = patch.pass("laminar", correction, "laminarCoeffs { nu 0; }");
+    patch.run(*pass);
+    double sum = 0, scale = 0;
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        const double rho_a = patch.P.rho[a], m_a = patch.P.m[a];
+        const double kinetic = m_a * patch.P.u[a].dot(patch.dudt[a]);
+        const double internal = m_a * patch.p[a] / (rho_a * rho_a) * patch.drho[a];
+        sum += kinetic + internal;
+        scale += std::abs(kinetic) + std::abs(internal);
+    }
+    return {sum, scale};
+}
+
+}  // namespace
+
+TEST(EnergyConservation, PressureWorkBalancesContinuity) {
+    for (const auto& [correction, momentum] :
+         {std::pair{std::string("none"), Momentum::consistent}, std::pair{std::string("completeness"), Momentum::conservative}}) {
+        const auto [sum, scale] = pressurePowerBalance(correction, momentum);
+        std::printf("%s/%d: power imbalance %.3g of %.3g\n", correction.c_str(), int(momentum), sum, scale);
+        EXPECT_LT(std::abs(sum), 1e-12 * scale) << correction << " " << int(momentum);
+    }
+}
