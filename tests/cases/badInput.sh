@@ -57,7 +57,7 @@ expectError "unknown viscosity model" "constant/turbulenceProperties:9: model: u
 fresh
 echo "front { type surgeFrontier; }" >> system/probesDict
 expectError "unknown function object" "system/probesDict:13: type: unknown function object 'surgeFrontier'" \
-    "Valid function objects are: gauges hydrostaticDeviation probes surgeFront" msphFoam
+    "Valid function objects are: energy gauges hydrostaticDeviation probes surgeFront" msphFoam
 
 fresh
 echo "walls { tank { layout zigzag; } }" >> system/blockParticlesDict  # merges into the shared walls
