@@ -9,7 +9,6 @@
 //   T_a = SPS stress tau_a / rho_a^2 from grad u_a (raw u)
 // Fused pass, for every a:
 //   continuity (Eq. 8)   d rho_a/dt = sum_b m_b u_ab . G_ab      a fluid and boundary, b all
-//                        (stabilised: G_ab -> 1/2 (G_ab + grad_a W_ab), below)
 //   momentum   (Eq. 9)   du_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2) G_ab      (consistent)
 //                             or -sum_b (V_a V_b/m_a)(P_a G_ab - P_b G_ba)           (conservative)
 //                             or the mean of the conservative form and standard SPH's  (stabilised)
@@ -19,10 +18,6 @@
 //                        (every arrangement balances a linear pressure). SPH's half adds
 //                        -(P_a/rho_a) sum_b V_b grad_a W_ab at uniform pressure: zero on an ordered lattice,
 //                        restoring on disorder. Both halves conserve linear and angular momentum.
-//                        With it, continuity takes the same mean, 1/2 (G_ab + grad_a W_ab) for fluid a:
-//                        the pressure force's work then balances the internal energy exactly, as in
-//                        the other two pairings (plain/plain, corrected conservative/corrected); with
-//                        the corrected G_ab alone half the force did work no density change stored.
 //                        + viscosity + g                          a fluid, b all
 //                        + c0^2 [(r0/r)^4 - (r0/r)^2] x_ab / r^2  a fluid, b boundary within r0 = wallBackstop
 //                          (Monaghan 1994, not in the paper: the boundary model's backstop, AdamiBoundary.hpp)
@@ -239,9 +234,7 @@ private:
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];
                 const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
-                // stabilised: continuity with the same mean of the gradients as the pressure
-                // force, so that the force's work balances the internal energy (below)
-                drho += m_b * u_ab.dot(blended ? Vector<dim>(0.5 * (G_ab + plain())) : G_ab);
+                drho += m_b * u_ab.dot(G_ab);
                 sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) * invR2eta2));
                 if (!fluidA) return;
                 if constexpr (Diffusion)

@@ -1,23 +1,19 @@
 #!/bin/bash
-# A Hu & Kashiwagi (2004) tutorial (method $1) at spacing $2 (default 10 mm,
-# twice the tutorial's) through its own Allrun: the run completes, the peaks
-# comparison runs, the first peak at point A comes within 0.075 s of the
-# experiment's 0.35 s (measured +0.050 s with SPH at 10 mm, -0.001 s with
-# mSPH-T-K at 5 mm; the peak is searched within 0.1 s), the second peak is
-# within a factor 2.5 of 1230 Pa (a gross-error bound: measured +4% and -4%),
-# and no fluid particle ends past the first row of wall particles (the adami
-# walls' backstop; 136 did with mSPH-T-K without it).
-# mSPH-T-K runs at the tutorial's 5 mm: at 10 mm point A (10 mm up, h =
-# 12.5 mm) lies within the one or two particle layers of its thin front,
-# and whether it reads wet first at 0.37 s or 0.43 s is a coin toss of the
-# front's discreteness (README.md of the tutorial).
+# A Hu & Kashiwagi (2004) tutorial (method $1) at twice its spacing (dx = 10
+# mm) through its own Allrun: the run completes, the peaks comparison runs,
+# the first peak at point A comes within 0.075 s of the experiment's 0.35 s
+# (measured +0.050 s with SPH, +0.030 s with mSPH-T-K; the peak is searched
+# within 0.1 s), the second peak is within a factor 2.5 of 1230 Pa (a
+# gross-error bound: measured +4% and +79%), and no fluid particle ends past
+# the first row of wall particles (the adami walls' backstop; 136 did with
+# mSPH-T-K without it).
 . "$(dirname "$0")/caseFunctions.sh"
 scratchCase "damBreakWall2D/$1"
-echo "dx ${2:-0.01};" >> system/blockParticlesDict
+echo "dx 0.01;" >> system/blockParticlesDict
 ./Allrun > log.Allrun 2>&1 || fail "Allrun of damBreakWall2D/$1: $(tail -n 5 log.Allrun)"
 grep "^End:" log.msphFoam
 cat log.compareExperiment
-$PYTHON - "$MSPH_PROJECT_DIR/etc/postProcessing" "${2:-0.01}" <<'PY' || fail "damBreakWall2D/$1 figures out of bounds"
+$PYTHON - "$MSPH_PROJECT_DIR/etc/postProcessing" <<'PY' || fail "damBreakWall2D/$1 figures out of bounds"
 import re, sys
 sys.path.insert(0, sys.argv[1])
 import msphRun
@@ -26,7 +22,7 @@ peaks = re.findall(r'peak (\d) sim [0-9.e+]+ at [0-9.]+, exp [0-9.]+ at [0-9.]+ 
 assert len(peaks) == 2, text
 t1, e2 = float(peaks[0][2]), float(peaks[1][1])
 last = msphRun.latest_time('.')
-past = msphRun.fluid_past_walls('.', last, (0, 0), (1.18, float('inf')), float(sys.argv[2]))
+past = msphRun.fluid_past_walls('.', last, (0, 0), (1.18, float('inf')), 0.01)
 print(f'first peak {t1:+.4f} s from the experiment, second peak error {e2:+.2f}, fluid past the walls at {last} s: {past}')
 assert abs(t1) < 0.075 and abs(e2) < 1.5 and past == 0
 PY

@@ -105,9 +105,10 @@ namespace {
 // no XSPH and uniform density, the kinetic power of the pressure forces,
 // sum_a m_a u_a . du_a/dt, must equal minus the internal one,
 // sum_a m_a (p_a / rho_a^2) drho_a/dt. Returns (their sum, sum of |terms|).
-// The stabilised form takes the same mean of the gradients in continuity;
-// with the corrected gradient alone there, its imbalance was 6e-4 of the
-// terms on this patch (and a dam break's front lost energy to it).
+// The stabilised form (the mean of the conservative corrected force and
+// standard SPH's) with the corrected gradient in continuity is not exact:
+// half its force is the plain gradient's, whose work the corrected
+// continuity does not store (README.md, "Where mSPH-T-K's energy goes").
 std::pair<double, double> pressurePowerBalance(const std::string& correction, Momentum momentum) {
     Patch<2> patch(14, 0.25, 7);
     patch.s.momentum = momentum;
@@ -135,10 +136,18 @@ std::pair<double, double> pressurePowerBalance(const std::string& correction, Mo
 
 TEST(EnergyConservation, PressureWorkBalancesContinuity) {
     for (const auto& [correction, momentum] :
-         {std::pair{std::string("none"), Momentum::consistent}, std::pair{std::string("completeness"), Momentum::conservative},
-          std::pair{std::string("completeness"), Momentum::stabilised}}) {
+         {std::pair{std::string("none"), Momentum::consistent}, std::pair{std::string("completeness"), Momentum::conservative}}) {
         const auto [sum, scale] = pressurePowerBalance(correction, momentum);
         std::printf("%s/%d: power imbalance %.3g of %.3g\n", correction.c_str(), int(momentum), sum, scale);
         EXPECT_LT(std::abs(sum), 1e-12 * scale) << correction << " " << int(momentum);
     }
+}
+
+TEST(EnergyConservation, StabilisedFormLeavesAnImbalance) {
+    // 6e-4 of the terms on this patch (continuity with the same mean of gradients makes it exact:
+    // tried and not kept, README.md)
+    const auto [sum, scale] = pressurePowerBalance("completeness", Momentum::stabilised);
+    std::printf("stabilised form: power imbalance %.3g of %.3g\n", sum, scale);
+    EXPECT_GT(std::abs(sum), 1e-5 * scale);
+    EXPECT_LT(std::abs(sum), 1e-2 * scale);
 }
