@@ -4,7 +4,7 @@
 //   kinetic   K = sum_a 1/2 m_a |u_a|^2
 //   potential V = -sum_a m_a g . x_a            (zero at the origin)
 //   internal  I = sum_a m_a e(rho_a),  e(rho) = int_rho0^rho P / rho'^2 drho'  (Tait: TaitEquation::internalEnergy)
-//   total     E = K + V + I,  and E - E(first sample)
+//   total     E = K + V + I,  and E - E(first sample of this run: each start writes its own directory)
 // over fluid particles (fixed walls store nothing that returns to the flow),
 // in J (per metre of span in 2D), every writeInterval seconds. For inviscid
 // pressure forces with the plain gradient or the conservative corrected form,
@@ -30,7 +30,7 @@ public:
         double kinetic = 0, potential = 0, internal = 0;
         double total() const { return kinetic + potential + internal; }
     };
-    //- The energies of a state (also used by tests).
+    //- The energies of a state.
     static Energies of(const SolverView<dim>& view);
 
 private:
