@@ -1,7 +1,6 @@
 #include "sampling/EnergyBudget.hpp"
 
 #include <cstdio>
-#include <filesystem>
 
 namespace msph {
 
@@ -9,13 +8,11 @@ template <int dim>
 EnergyBudget<dim>::EnergyBudget(const typename FunctionObject<dim>::Context& c, const Dictionary& dict)
     : interval_(dict, c.everyCall) {
     dict.checkKeys({"type", "writeInterval"});
-    std::filesystem::create_directories(c.outputDir);
-    file_ = c.outputDir + "/energy";
-    out_.open(file_);
-    if (!out_) fatalIO(file_, "cannot open for writing");
-    out_ << "# Energy of the fluid particles [J" << (dim == 2 ? " per m of span" : "") << "]: kinetic sum 1/2 m |u|^2, "
-         << "potential -sum m g.x, internal sum m e(rho) (Tait), total, total - total at the first sample\n"
-         << "# time\tkinetic\tpotential\tinternal\ttotal\tchange\n";
+    file_.open(c.outputDir + "/energy",
+               {std::string("# Energy of the fluid particles [J") + (dim == 2 ? " per m of span" : "") +
+                    "]: kinetic sum 1/2 m |u|^2, potential -sum m g.x, internal sum m e(rho) (Tait), total, "
+                    "total - total at the first sample",
+                "# time\tkinetic\tpotential\tinternal\ttotal\tchange"});
 }
 
 template <int dim>
@@ -39,10 +36,10 @@ void EnergyBudget<dim>::execute(const SolverView<dim>& v) {
     if (!sampled_) first_ = e.total();
     sampled_ = true;
     char line[256];
-    std::snprintf(line, sizeof line, "%.9g\t%.10g\t%.10g\t%.10g\t%.10g\t%.6g\n", v.time, e.kinetic, e.potential, e.internal,
+    std::snprintf(line, sizeof line, "%.9g\t%.10g\t%.10g\t%.10g\t%.10g\t%.6g", v.time, e.kinetic, e.potential, e.internal,
                   e.total(), e.total() - first_);
-    out_ << line << std::flush;
-    if (!out_) fatalIO(file_, "write failed (disk full?)");
+    file_.out() << line;
+    file_.endRow();
 }
 
 template class EnergyBudget<2>;

@@ -35,8 +35,7 @@ public:
 
 private:
     SampleInterval interval_;
-    std::ofstream out_;
-    std::string file_;
+    SeriesFile file_;
     double first_ = 0;
     bool sampled_ = false;
 };

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 namespace msph {
 
@@ -11,13 +10,10 @@ template <int dim>
 HydrostaticDeviation<dim>::HydrostaticDeviation(const typename FunctionObject<dim>::Context& c, const Dictionary& dict)
     : interval_(dict, c.everyCall) {
     dict.checkKeys({"type", "writeInterval"});
-    std::filesystem::create_directories(c.outputDir);
-    file_ = c.outputDir + "/deviation";
-    out_.open(file_);
-    if (!out_) fatalIO(file_, "cannot open for writing");
-    out_ << "# p - rho0 |g| (z_s - z) of fluid particles [Pa]: interior (deeper than 2h, no wall within 2h) and surface\n"
-         << "# (within 2h of z_s, no wall within 2h); z_s = top fluid particle + dx/2; d = depth [m]; max|u| [m/s]\n"
-         << "# time\td\tstd_interior\tmax_interior\tstd_surface\tmax_surface\tmax|u|\n";
+    file_.open(c.outputDir + "/deviation",
+               {"# p - rho0 |g| (z_s - z) of fluid particles [Pa]: interior (deeper than 2h, no wall within 2h) and surface",
+                "# (within 2h of z_s, no wall within 2h); z_s = top fluid particle + dx/2; d = depth [m]; max|u| [m/s]",
+                "# time\td\tstd_interior\tmax_interior\tstd_surface\tmax_surface\tmax|u|"});
 }
 
 template <int dim>
@@ -58,10 +54,10 @@ void HydrostaticDeviation<dim>::execute(const SolverView<dim>& v) {
         (below > support ? interior : surface).add(deviation);
     }
     char line[256];
-    std::snprintf(line, sizeof line, "%.9g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\n", v.time, depth, interior.std(), interior.max,
+    std::snprintf(line, sizeof line, "%.9g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g", v.time, depth, interior.std(), interior.max,
                   surface.std(), surface.max, maxSpeed);
-    out_ << line << std::flush;
-    if (!out_) fatalIO(file_, "write failed (disk full?)");
+    file_.out() << line;
+    file_.endRow();
 }
 
 template class HydrostaticDeviation<2>;

@@ -26,8 +26,7 @@ public:
 
 private:
     SampleInterval interval_;
-    std::ofstream out_;
-    std::string file_;
+    SeriesFile file_;
 };
 
 }  // namespace msph

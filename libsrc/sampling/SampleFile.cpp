@@ -15,47 +15,57 @@ std::string number(double v) {
 }
 }  // namespace
 
-template <int dim>
-SampleFile::SampleFile(const std::string& path, const std::vector<Vector<dim>>& points,
-                       const std::vector<std::string>& comment)
-    : path_(path) {
+void SeriesFile::open(const std::string& path, const std::vector<std::string>& header) {
+    path_ = path;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
     out_.open(path);
     if (!out_) fatalIO(path, "cannot open for writing");
-    for (const auto& c : comment) out_ << "# " << c << "\n";
+    for (const auto& line : header) out_ << line << "\n";
+}
+
+void SeriesFile::endRow() {
+    out_ << "\n" << std::flush;
+    if (!out_) fatalIO(path_, "write failed (disk full?)");
+}
+
+template <int dim>
+SampleFile::SampleFile(const std::string& path, const std::vector<Vector<dim>>& points,
+                       const std::vector<std::string>& comment) {
+    std::vector<std::string> header;
+    for (const auto& c : comment) header.push_back("# " + c);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        out_ << "# Probe " << i << " (";
-        for (int d = 0; d < dim; ++d) out_ << (d ? " " : "") << number(points[i][d]);
-        out_ << ")\n";
+        std::string line = "# Probe " + std::to_string(i) + " (";
+        for (int d = 0; d < dim; ++d) line += (d ? " " : "") + number(points[i][d]);
+        header.push_back(line + ")");
     }
     char buf[32];
-    out_ << "#" << std::string(8, ' ') << "Probe";
+    std::string probes = "#" + std::string(8, ' ') + "Probe";
     for (std::size_t i = 0; i < points.size(); ++i) {
         std::snprintf(buf, sizeof buf, " %17zu", i);
-        out_ << buf;
+        probes += buf;
     }
-    out_ << "\n#" << std::string(9, ' ') << "Time\n";
+    header.push_back(probes);
+    header.push_back("#" + std::string(9, ' ') + "Time");
+    file_.open(path, header);
 }
 
 void SampleFile::beginRow(double time) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%-14.10g", time);
-    out_ << buf;
+    file_.out() << buf;
 }
 
-void SampleFile::add(double value) { out_ << " " << (std::isnan(value) ? std::string("nan") : number(value)); }
+void SampleFile::add(double value) { file_.out() << " " << (std::isnan(value) ? std::string("nan") : number(value)); }
 
 template <int dim>
 void SampleFile::add(const Vector<dim>& value) {
-    out_ << " (";
-    for (int d = 0; d < dim; ++d) out_ << (d ? " " : "") << (std::isnan(value[d]) ? std::string("nan") : number(value[d]));
-    out_ << ")";
+    auto& out = file_.out();
+    out << " (";
+    for (int d = 0; d < dim; ++d) out << (d ? " " : "") << (std::isnan(value[d]) ? std::string("nan") : number(value[d]));
+    out << ")";
 }
 
-void SampleFile::endRow() {
-    out_ << "\n" << std::flush;
-    if (!out_) fatalIO(path_, "write failed (disk full?)");
-}
+void SampleFile::endRow() { file_.endRow(); }
 
 template SampleFile::SampleFile(const std::string&, const std::vector<Vector<2>>&, const std::vector<std::string>&);
 template SampleFile::SampleFile(const std::string&, const std::vector<Vector<3>>&, const std::vector<std::string>&);

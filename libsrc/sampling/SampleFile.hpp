@@ -15,6 +15,21 @@
 
 namespace msph {
 
+//- A time series under postProcessing/<name>/<startTime>/: `#` header lines,
+//  then one row per sample; a failed write stops the run naming the file.
+class SeriesFile {
+public:
+    //- Creates the directories and the file, and writes `header` (whole lines, without newlines).
+    void open(const std::string& path, const std::vector<std::string>& header);
+    std::ostream& out() { return out_; }
+    //- Ends the row and flushes it, so that a killed run keeps every finished row.
+    void endRow();
+
+private:
+    std::string path_;
+    std::ofstream out_;
+};
+
 class SampleFile {
 public:
     //- `comment`: lines written first (what is sampled, units, definitions).
@@ -28,8 +43,7 @@ public:
     void endRow();
 
 private:
-    std::string path_;
-    std::ofstream out_;
+    SeriesFile file_;
 };
 
 }  // namespace msph

@@ -76,10 +76,11 @@ c0 = float(re.search(r'c0\s+([0-9.eE+-]+);', open(os.path.join(os.environ['MSPH_
 rho0, g = 1000.0, np.array([0, -9.81])
 run, post = rows('run/energy/0/energy'), rows('postProcessing/energy/0/energy')
 assert len(post) == 7, sorted(post)
+directory = {float(name): name for name in msphRun.time_names('.')}
 for t, v in post.items():
     r = run[[k for k in run if abs(k - t) < 1e-12][0]]
     assert np.allclose(r[:4], v[:4], rtol=1e-9), (t, r, v)
-    d = os.path.join(msphRun.time_names('.')[[float(x) for x in msphRun.time_names('.')].index(t)], 'particles')
+    d = os.path.join(directory[t], 'particles')
     f = msphRun.read_field(os.path.join(d, 'type')).ravel() == 0
     m = msphRun.read_field(os.path.join(d, 'mass')).ravel()[f]
     x, u = msphRun.read_field(os.path.join(d, 'positions'))[f], msphRun.read_field(os.path.join(d, 'U'))[f]
