@@ -30,8 +30,17 @@
 // G_ab is grad_a W^m_ab for fluid a with the correction, grad_a W_ab
 // otherwise; u is the smoothed U with the correction (mSPH-T-K), else u.
 // Every sum includes the self term b = a (NUMERICS.md).
-// Each particle gathers over its own neighbours and writes only its own
-// values: the result is the same for any thread count.
+//
+// Without the correction every pair term is antisymmetric (grad_b W_ba =
+// -grad_a W_ab, u_ba = -u_ab, h_ab, c_a + c_b and rho_a + rho_b symmetric), so
+// each pair is evaluated once, for both particles (eachPairOnce, the default):
+//   d rho_a += m_b u_ab . G_ab          d rho_b += m_a u_ab . G_ab
+//   du_a/dt += m_b S_ab                  du_b/dt -= m_a S_ab     (S_ab: pressure + viscous term per unit m_b)
+//   grad u_a += V_b O_ab                 grad u_b += V_a O_ab    (O_ab = u_ba (x) grad_a W_ab)
+// over the neighbour list's owners (NeighbourList::forEachOwner), which no
+// two threads share; the corrected passes gather, each particle over its own
+// neighbours, writing only its own values. Either way every particle's sums
+// are taken in an order fixed by the positions: the same for any thread count.
 #pragma once
 
 #include "corrections/MomentMatrix.hpp"
@@ -67,13 +76,18 @@ public:
             Uc_.resize(n);
         }
         if constexpr (Viscosity::needsStress) T_.resize(n);
+        if constexpr (!Corrected) {
+            sigma_.resize(n);
+            xsph_.resize(n);
+        }
         if (s_.variableH) run<true>(in, out);
         else run<false>(in, out);
     }
 
     bool usesMomentMatrices() const override { return Corrected; }
     std::size_t bytesPerParticle() const override {
-        return sizeof(double) + (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : 0) +
+        return sizeof(double) +
+               (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : sizeof(double) + sizeof(Vector<dim>)) +
                (Viscosity::needsStress ? sizeof(Tensor<dim>) : 0);
     }
 
@@ -89,9 +103,165 @@ private:
     template <bool VarH>
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
         out.limits.maxViscosity = viscosity_.nu();
+        const bool diffusion = s_.densityDiffusion != SphSettings<dim>::Diffusion::none;
+        if constexpr (!Corrected) {
+            if (s_.eachPairOnce) {
+                if constexpr (needsGather) gatherOnce<VarH>(in, out);
+                if (diffusion) fusedOnce<VarH, true>(in, out);
+                else fusedOnce<VarH, false>(in, out);
+                return;
+            }
+        }
         if constexpr (needsGather) gather<VarH>(in, out);
-        if (s_.densityDiffusion == SphSettings<dim>::Diffusion::none) fused<VarH, false>(in, out);
-        else fused<VarH, true>(in, out);
+        if (diffusion) fused<VarH, true>(in, out);
+        else fused<VarH, false>(in, out);
+    }
+
+    //- The plain velocity gradient and the SPS stress, each pair once (uncorrected passes).
+    template <bool VarH>
+    void gatherOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
+        const auto& P = in.particles;
+        const std::size_t n = P.size();
+        const KernelAt<Kernel, dim> k0(s_.h);
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) T_[a].setZero();  // grad u first, then the stress
+        in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
+            const bool fluidA = P.type[a] == fluid;
+            const Vector<dim> x_a = P.x[a], u_a = P.u[a];
+            const double V_a = P.m[a] / P.rho[a];
+            Tensor<dim> gradU = Tensor<dim>::Zero();
+            in.neighbours.forEachUpper(a, [&](std::size_t b) MSPH_INLINE {
+                const Vector<dim> x_ab = x_a - P.x[b];
+                const double r2 = x_ab.squaredNorm();
+                const auto k = kernelFor<VarH>(a, b, k0);
+                if (r2 >= k.support2 || r2 == 0) return;
+                const double r = std::sqrt(r2);
+                const Tensor<dim> O = (k.dWdr(r * k.invh) / r) * (P.u[b] - u_a) * x_ab.transpose();
+                if (fluidA) gradU.noalias() += (P.m[b] / P.rho[b]) * O;
+                if (P.type[b] == fluid) T_[b].noalias() += V_a * O;
+            });
+            if (fluidA) T_[a] += gradU;
+        });
+        double maxNu_t = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxNu_t)
+        for (std::size_t a = 0; a < n; ++a) {
+            if (P.type[a] != fluid) continue;
+            const Tensor<dim> gradU = T_[a];
+            T_[a] = (1 / P.rho[a]) * viscosity_.stress(gradU);  // stress() is tau / rho: the pair term uses tau / rho^2
+            maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+        }
+        out.fallbacks = 0;
+        out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
+    }
+
+    //- Continuity, momentum, XSPH and the time-step bound, each pair once (uncorrected passes; the
+    //  same terms as fused() with the plain gradient).
+    template <bool VarH, bool Diffusion>
+    void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
+        const auto& P = in.particles;
+        const std::size_t n = P.size();
+        const KernelAt<Kernel, dim> k0(s_.h);
+        const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
+        const bool conservative = s_.momentum != SphSettings<dim>::Momentum::consistent;
+        const bool boundaryContinuity = s_.boundaryContinuity, freeSlip = s_.freeSlipWalls;
+        const double backstop2 = s_.wallBackstop * s_.wallBackstop, c02 = s_.eos.c0 * s_.eos.c0;
+        static const Tensor<dim> zero = Tensor<dim>::Zero();
+        const double diffusion = 2 * s_.delta * s_.eos.c0;
+        const Vector<dim> hydrostatic = s_.densityDiffusion == SphSettings<dim>::Diffusion::fourtakas
+                                            ? Vector<dim>(s_.rho0 * s_.g / (s_.eos.c0 * s_.eos.c0))
+                                            : Vector<dim>::Zero();
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) {
+            out.drhodt[a] = 0;
+            out.dudt[a].setZero();
+            xsph_[a].setZero();
+            sigma_[a] = 0;
+        }
+        in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
+            // a receives continuity (and sigma) if fluid or where boundaries integrate it, momentum if fluid
+            const bool fluidA = P.type[a] == fluid, ratesA = fluidA || boundaryContinuity;
+            const Vector<dim> x_a = P.x[a], u_a = P.u[a];
+            const double m_a = P.m[a], rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], Prho_a = pByRho2_[a];
+            double drho = 0, sigma = 0;
+            Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
+            in.neighbours.forEachUpper(a, [&](std::size_t b) MSPH_INLINE {
+                const Vector<dim> x_ab = x_a - P.x[b];
+                const double r2 = x_ab.squaredNorm();
+                const auto k = kernelFor<VarH>(a, b, k0);
+                if (r2 >= k.support2) return;
+                const bool fluidB = P.type[b] == fluid, ratesB = fluidB || boundaryContinuity;
+                const double r = std::sqrt(r2), q = r * k.invh, dWdr = k.dWdr(q);
+                const Vector<dim> G_ab = r2 > 0 ? Vector<dim>(x_ab * (dWdr / r)) : Vector<dim>::Zero();
+                const Vector<dim> u_ab = u_a - P.u[b];
+                const double m_b = P.m[b], rho_b = P.rho[b];
+                const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
+                const double uG = u_ab.dot(G_ab), s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
+                if (ratesA) {
+                    drho += m_b * uG;
+                    sigma = std::max(sigma, s);
+                }
+                if (ratesB) {
+                    out.drhodt[b] += m_a * uG;
+                    sigma_[b] = std::max(sigma_[b], s);
+                }
+                if constexpr (Diffusion)
+                    if (fluidA && fluidB && r2 > 0) {  // x_ab . grad_a W_ab = r dW/dr
+                        const double d = diffusion * k.h * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) * r * dWdr * invR2eta2;
+                        drho += (m_b / rho_b) * d;
+                        out.drhodt[b] -= (m_a / rho_a) * d;
+                    }
+                // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
+                const double pressure = conservative ? (p_a + in.p[b]) / (rho_a * rho_b) : Prho_a + pByRho2_[b];
+                Vector<dim> S = -pressure * G_ab;
+                const double invRhoSum = 1 / (rho_a + rho_b);
+                if (!freeSlip || (fluidA && fluidB)) {  // free-slip walls exert no viscous force
+                    const Tensor<dim>* T_a = &zero;
+                    const Tensor<dim>* T_b = &zero;
+                    if constexpr (Viscosity::needsStress) {
+                        T_a = &T_[a];
+                        T_b = &T_[b];
+                    }
+                    S += viscosity_.acceleration(
+                        PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, T_a, T_b});
+                }
+                if (fluidA) acc += m_b * S;
+                if (fluidB) out.dudt[b] -= m_a * S;
+                if (backstop2 > 0 && fluidA != fluidB && r2 < backstop2 && r2 > 0) {
+                    const double q2 = backstop2 / r2;  // (r0/r)^2; pushes the fluid particle off the wall one
+                    const Vector<dim> push = (c02 * (q2 * q2 - q2) / r2) * x_ab;
+                    if (fluidA) acc += push;
+                    else out.dudt[b] -= push;
+                }
+                if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
+                    const Vector<dim> X = (2 * invRhoSum * k.W(q)) * u_ab;
+                    xsph -= m_b * X;
+                    xsph_[b] += m_a * X;
+                }
+            });
+            if (ratesA) {
+                out.drhodt[a] += drho;
+                sigma_[a] = std::max(sigma_[a], sigma);
+            }
+            if (fluidA) {
+                out.dudt[a] += acc;
+                xsph_[a] += xsph;
+            }
+        });
+        double dtCFL = 1e300, maxForce = 0;
+#pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
+        for (std::size_t a = 0; a < n; ++a) {
+            const bool fluidA = P.type[a] == fluid;
+            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, h_[a] / (in.c[a] + sigma_[a]));
+            if (fluidA) {
+                out.dudt[a] += s_.g;
+                out.U[a] = P.u[a] + epsilon * xsph_[a];
+                maxForce = std::max(maxForce, out.dudt[a].norm());
+            } else {
+                out.U[a] = P.u[a];
+            }
+        }
+        out.limits.dtCFL = dtCFL;
+        out.limits.maxForce = maxForce;
     }
 
     template <bool VarH>
@@ -299,6 +469,8 @@ private:
     std::vector<std::uint8_t> corrected_;
     std::vector<Vector<dim>> Uc_;
     std::vector<Tensor<dim>> T_;
+    std::vector<double> sigma_;        // each pair once: max_b |h u_ab . x_ab / (r^2 + eta^2)| per particle
+    std::vector<Vector<dim>> xsph_;    // each pair once: the XSPH sum per particle
 };
 
 }  // namespace msph

@@ -6,6 +6,12 @@
 // skin/2) the 3^dim cells around that cell still hold every neighbour within
 // the support. Iteration visits cells in a fixed order: results do not depend
 // on thread count or schedule.
+//
+// Cells are numbered with the axis of most cells slowest: a slab (the cells
+// that share that axis' coordinate) is a contiguous range of the cell order,
+// and the longest axis gives the most slabs to share among threads (see
+// NeighbourList::forEachOwner). Within a slab the other axes run as usual,
+// the lowest fastest.
 #pragma once
 
 #include "core/Error.hpp"
@@ -44,6 +50,12 @@ public:
             dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / cellSize)) + 1;
             cells *= static_cast<double>(dims_[d]);
         }
+        // axes_[0] fastest ... axes_[dim - 1] slowest: the axis of most cells
+        // (the first of equals) last, the others in their order
+        const int slow = static_cast<int>(std::max_element(dims_.begin(), dims_.end()) - dims_.begin());
+        for (int d = 0, k = 0; d < dim; ++d)
+            if (d != slow) axes_[k++] = d;
+        axes_[dim - 1] = slow;
         if (!std::isfinite(cells) || cells > 2e8)
             fatalCode("cell list would need " + std::to_string(cells) + " cells: particles have spread far apart");
         const std::size_t nCells = static_cast<std::size_t>(cells);
@@ -92,6 +104,21 @@ public:
 
     double cellSize() const { return cellSize_; }
 
+    //- The cell particle a was binned in (cells are numbered in iteration
+    //  order: forEachCandidate visits them in increasing number).
+    std::size_t cellOf(std::size_t a) const { return cellOf_[a]; }
+
+    //- Slabs: the cells that share the slowest axis' coordinate. Particles
+    //  binned in 3^dim neighbouring cells lie in the same or adjacent slabs.
+    std::size_t slabs() const { return static_cast<std::size_t>(dims_[axes_[dim - 1]]); }
+    std::size_t slabOf(std::size_t a) const { return cellOf_[a] / ((cellStart_.size() - 1) / slabs()); }
+    //- Call f(a) for every particle binned in slab s, in cell order.
+    template <class F>
+    void forEachInSlab(std::size_t s, F&& f) const {
+        const std::size_t perSlab = (cellStart_.size() - 1) / slabs();
+        for (std::size_t k = cellStart_[s * perSlab], end = cellStart_[(s + 1) * perSlab]; k < end; ++k) f(sorted_[k]);
+    }
+
 private:
     using Coords = std::array<std::int64_t, dim>;
 
@@ -105,30 +132,33 @@ private:
     }
     std::size_t linearIndex(const Coords& c) const {
         std::size_t i = 0;
-        for (int d = dim - 1; d >= 0; --d) i = i * dims_[d] + c[d];
+        for (int k = dim - 1; k >= 0; --k) i = i * dims_[axes_[k]] + c[axes_[k]];
         return i;
     }
     Coords coordsOf(std::size_t i) const {
         Coords c;
-        for (int d = 0; d < dim; ++d) {
-            c[d] = static_cast<std::int64_t>(i % dims_[d]);
-            i /= dims_[d];
+        for (int k = 0; k < dim; ++k) {
+            c[axes_[k]] = static_cast<std::int64_t>(i % dims_[axes_[k]]);
+            i /= dims_[axes_[k]];
         }
         return c;
     }
 
     template <class F>
     void forEachAround(const Coords& c, F& f) const {
-        std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-        for (int d = 0; d < dim; ++d) {
-            lo[d] = std::max<std::int64_t>(c[d] - 1, 0);
-            hi[d] = std::min<std::int64_t>(c[d] + 1, dims_[d] - 1);
+        // bounds along axes_[0] (fastest), axes_[1], axes_[2]
+        std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, n[3] = {1, 1, 1};
+        for (int k = 0; k < dim; ++k) {
+            const int d = axes_[k];
+            lo[k] = std::max<std::int64_t>(c[d] - 1, 0);
+            hi[k] = std::min<std::int64_t>(c[d] + 1, dims_[d] - 1);
+            n[k] = dims_[d];
         }
         for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
             for (std::int64_t j = lo[1]; j <= hi[1]; ++j) {
-                // cells along x are consecutive: one contiguous range per row
-                const std::size_t row = static_cast<std::size_t>(dim == 3 ? k * dims_[1] + j : j);
-                const std::size_t first = row * dims_[0] + lo[0], last = row * dims_[0] + hi[0];
+                // cells along the fastest axis are consecutive: one contiguous range per row
+                const std::size_t row = static_cast<std::size_t>(k * n[1] + j);
+                const std::size_t first = row * n[0] + lo[0], last = row * n[0] + hi[0];
                 for (std::size_t s = cellStart_[first]; s < cellStart_[last + 1]; ++s) f(sorted_[s]);
             }
     }
@@ -136,6 +166,7 @@ private:
     double cellSize_ = 1;
     Vector<dim> origin_ = Vector<dim>::Zero();
     Coords dims_{};
+    std::array<int, dim> axes_{};           // axes from fastest to slowest in the cell numbering
     std::vector<std::size_t> cellOf_;     // cell each particle was binned in
     std::vector<std::size_t> cellStart_;  // CSR offsets into sorted_
     std::vector<std::size_t> sorted_;     // particle indices by cell

@@ -15,6 +15,14 @@
 // reproduces the order of an uninterrupted run that rebuilt at that time.
 // Each particle's list is in cell order: sums over it are taken in the same
 // order for any thread count.
+//
+// Each pair once: a's list is in (cell, index) order, so the b after a in
+// that order (forEachUpper) list every pair exactly once, owned by the
+// earlier of the two. b then lies in a's slab of cells or the next one
+// (CellList), so forEachOwner sweeps the even slabs in parallel, then the
+// odd ones: two owners running at once never share a particle, and each
+// particle receives its contributions in an order fixed by the positions
+// alone, the same for any thread count.
 #pragma once
 
 #include "particles/CellList.hpp"
@@ -81,11 +89,31 @@ public:
         cells_.forEachCandidateNear(p, f);
     }
 
+    //- Call f(b) for every b listed for a that comes after a in (cell,
+    //  index) order: over all a, every listed pair exactly once.
+    template <class F>
+    void forEachUpper(std::size_t a, F&& f) const {
+        for (std::size_t k = upper_[a], end = start_[a + 1]; k < end; ++k) f(static_cast<std::size_t>(b_[k]));
+    }
+
+    //- Call owner(a) for every particle, in parallel, such that no two calls
+    //  running at once touch a common particle through forEachUpper: the even
+    //  slabs first, then the odd ones, each slab on one thread in cell order.
+    template <class F>
+    void forEachOwner(F&& owner) const {
+        const std::size_t slabs = cells_.slabs();
+        for (std::size_t parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1)
+            for (std::size_t s = parity; s < slabs; s += 2) cells_.forEachInSlab(s, owner);
+        }
+    }
+
     long builds() const { return builds_; }
+    const CellList<dim>& cells() const { return cells_; }
     //- Bytes held per particle (list, offsets, cells, positions at the build).
     double bytesPerParticle() const {
         const double n = std::max<double>(1, static_cast<double>(start_.size() - 1));
-        return (b_.capacity() * sizeof(std::uint32_t) + start_.capacity() * sizeof(std::size_t) +
+        return (b_.capacity() * sizeof(std::uint32_t) + (start_.capacity() + upper_.capacity()) * sizeof(std::size_t) +
                 xBuild_.capacity() * sizeof(Vector<dim>)) / n + 2 * sizeof(std::size_t);
     }
 
@@ -107,12 +135,18 @@ private:
         }
         for (std::size_t a = 0; a < n; ++a) start_[a + 1] += start_[a];
         b_.resize(start_[n]);
+        upper_.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
-            std::size_t k = start_[a];
+            std::size_t k = start_[a], upper = k;
+            const std::size_t cell_a = cells_.cellOf(a);
             cells_.forEachCandidate(a, [&](std::size_t b) {
-                if (listed(a, b)) b_[k++] = static_cast<std::uint32_t>(b);
+                if (!listed(a, b)) return;
+                b_[k++] = static_cast<std::uint32_t>(b);
+                const std::size_t cell_b = cells_.cellOf(b);
+                if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper = k;  // the candidates come in (cell, index) order
             });
+            upper_[a] = upper;
         }
         xBuild_ = P.x;
         ++builds_;
@@ -124,6 +158,7 @@ private:
     CellList<dim> cells_;
     std::vector<std::size_t> order_;
     std::vector<std::size_t> start_{0};   // CSR offsets into b_
+    std::vector<std::size_t> upper_;      // per particle, the first entry after it in (cell, index) order
     std::vector<std::uint32_t> b_;        // neighbours, per particle in cell order
     std::vector<Vector<dim>> xBuild_;     // positions at the build
 };

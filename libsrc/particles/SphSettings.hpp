@@ -32,6 +32,9 @@ struct SphSettings {
     enum class Diffusion { none, molteniColagrossi, fourtakas } densityDiffusion = Diffusion::none;
     double delta = 0.1;
     double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
+    //- Uncorrected passes evaluate each pair once for both particles (false: each particle gathers
+    //  over all its neighbours, twice the pair work; kept as the reference for tests and benchmarks).
+    bool eachPairOnce = true;
 
     //- h_a; the constant h unless variableH.
     double smoothingLength(double rho_a) const {

@@ -1,0 +1,160 @@
+// Each pair once: the uncorrected passes evaluate every pair once for both
+// particles (NeighbourList::forEachOwner / forEachUpper). On a jittered fluid
+// block in a wall box, with random velocities, densities and pressures, the
+// rates must be those of the gather (every particle over all its neighbours,
+// eachPairOnce false) to round-off, for every viscosity model, both momentum
+// forms, density diffusion, variable h, free-slip walls with the backstop,
+// and boundaries with and without continuity. And the list behind it: every
+// listed pair appears exactly once among the owners' upper neighbours, in
+// the owner's slab or the next one.
+#include "particles/ParticleGenerators.hpp"
+#include "interaction/InteractionPass.hpp"
+#include "particles/SphModels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <random>
+#include <set>
+
+using namespace msph;
+
+namespace {
+
+template <int dim>
+struct Box {
+    SphSettings<dim> s;
+    ParticleSet<dim> P;
+    NeighbourList<dim> neighbours;
+    std::vector<double> p, c;
+
+    explicit Box(int n) {
+        const double dx = 0.01;
+        s.dx = dx;
+        s.h = 1.3 * dx;
+        s.eta2 = 0.01 * s.h * s.h;
+        s.eos = TaitEquation(1000, 20);
+        s.g[dim - 1] = -9.81;
+        s.kernel = "cubicSpline";
+        std::mt19937 gen(3);
+        std::uniform_real_distribution<double> u(-1, 1);
+        const Vector<dim> lo = Vector<dim>::Zero(), hi = Vector<dim>::Constant(n * dx);
+        for (auto x : fillBox<dim>(lo, hi, dx)) {
+            for (int d = 0; d < dim; ++d) x[d] += 0.2 * dx * u(gen);
+            Vector<dim> v;
+            for (int d = 0; d < dim; ++d) v[d] = u(gen);
+            P.add(x, v, 1000 * (1 + 0.02 * u(gen)), 1000 * std::pow(dx, dim) * (1 + 0.1 * u(gen)), fluid);
+        }
+        std::array<bool, 2 * dim> open{};
+        open[2 * dim - 1] = true;
+        for (const auto& x : wallBox<dim>(lo, hi, dx, 2, WallLayout::lattice, open))
+            P.add(x, Vector<dim>::Zero(), 1000 * (1 + 0.02 * u(gen)), 1000 * std::pow(dx, dim), boundary);
+        neighbours.setSkin(0.2 * s.h);
+        neighbours.buildSorted(P, 1.1 * s.support * s.h);  // room for variable h at rho >= 0.98 rho0
+        for (std::size_t a = 0; a < P.size(); ++a) {
+            p.push_back(s.eos.pressure(P.rho[a]));
+            c.push_back(s.eos.soundSpeed(P.rho[a]));
+        }
+    }
+
+    struct Rates {
+        std::vector<double> drhodt;
+        std::vector<Vector<dim>> dudt, U;
+        StepLimits limits;
+    };
+
+    Rates run(const std::string& model, bool once) {
+        const std::size_t n = P.size();
+        Rates r{std::vector<double>(n, 7.0), std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)),
+                std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)), {}};
+        s.eachPairOnce = once;
+        const Dictionary turbulence =
+            Dictionary::parse("model " + model + ";\nlaminarCoeffs { nu 1e-3; }\n", "turbulenceProperties");
+        const auto* f = InteractionPass<dim>::table().find(s.kernel + "/" + model + "/none");
+        EXPECT_NE(f, nullptr);
+        auto pass = (*f)(s, turbulence);
+        PassOutput<dim> out{r.drhodt, r.dudt, r.U};
+        pass->compute(PassInput<dim>{P, p, c, neighbours}, out);
+        r.limits = out.limits;
+        return r;
+    }
+};
+
+//- The largest difference between the two evaluations, relative to each field's largest magnitude.
+template <int dim>
+void sameAsGather(Box<dim>& box, const std::string& model, const std::string& what) {
+    const auto gather = box.run(model, false), once = box.run(model, true);
+    double rhoScale = 0, uScale = 0, UScale = 0, rhoErr = 0, uErr = 0, UErr = 0;
+    for (std::size_t a = 0; a < box.P.size(); ++a) {
+        rhoScale = std::max(rhoScale, std::abs(gather.drhodt[a]));
+        uScale = std::max(uScale, gather.dudt[a].norm());
+        UScale = std::max(UScale, gather.U[a].norm());
+        rhoErr = std::max(rhoErr, std::abs(gather.drhodt[a] - once.drhodt[a]));
+        uErr = std::max(uErr, (gather.dudt[a] - once.dudt[a]).norm());
+        UErr = std::max(UErr, (gather.U[a] - once.U[a]).norm());
+    }
+    const std::string where = std::to_string(dim) + "D " + model + ", " + what;
+    EXPECT_GT(rhoScale, 1) << where;
+    EXPECT_LT(rhoErr, 1e-12 * rhoScale) << where << ": d rho/dt";
+    EXPECT_LT(uErr, 1e-12 * uScale) << where << ": du/dt";
+    EXPECT_LT(UErr, 1e-12 * UScale) << where << ": U";
+    EXPECT_NEAR(once.limits.dtCFL, gather.limits.dtCFL, 1e-14 * gather.limits.dtCFL) << where;
+    EXPECT_NEAR(once.limits.maxForce, gather.limits.maxForce, 1e-12 * gather.limits.maxForce) << where;
+    EXPECT_NEAR(once.limits.maxViscosity, gather.limits.maxViscosity, 1e-12 * gather.limits.maxViscosity) << where;
+}
+
+template <int dim>
+void everySetting(int n) {
+    using Momentum = typename SphSettings<dim>::Momentum;
+    using Diffusion = typename SphSettings<dim>::Diffusion;
+    for (const char* model : {"artificial", "laminar", "laminarSPS"}) {
+        Box<dim> box(n);
+        sameAsGather(box, model, "consistent");
+        box.s.momentum = Momentum::conservative;
+        sameAsGather(box, model, "conservative");
+        box.s.densityDiffusion = Diffusion::fourtakas;
+        sameAsGather(box, model, "conservative, Fourtakas diffusion");
+        box.s.variableH = true;
+        sameAsGather(box, model, "variable h, diffusion");
+        box.s.freeSlipWalls = true;
+        box.s.wallBackstop = 0.7 * box.s.dx;
+        sameAsGather(box, model, "variable h, diffusion, free slip, backstop");
+        box.s.boundaryContinuity = false;
+        sameAsGather(box, model, "variable h, diffusion, free slip, backstop, no boundary continuity");
+    }
+}
+
+template <int dim>
+void eachPairListedOnce(int n) {
+    Box<dim> box(n);
+    const auto& L = box.neighbours;
+    std::set<std::pair<std::size_t, std::size_t>> listed, upper;
+    long duplicates = 0, farSlab = 0;
+    for (std::size_t a = 0; a < box.P.size(); ++a) {
+        L.forEach(a, [&](std::size_t b) {
+            if (b != a) listed.insert({std::min(a, b), std::max(a, b)});
+        });
+        L.forEachUpper(a, [&](std::size_t b) {
+            duplicates += !upper.insert({std::min(a, b), std::max(a, b)}).second;
+            const std::size_t sa = L.cells().slabOf(a), sb = L.cells().slabOf(b);
+            farSlab += !(sb == sa || sb == sa + 1);
+        });
+    }
+    EXPECT_GT(listed.size(), 5 * box.P.size());
+    EXPECT_EQ(duplicates, 0);
+    EXPECT_EQ(listed, upper);
+    EXPECT_EQ(farSlab, 0) << "an upper neighbour outside its owner's slab and the next";
+    EXPECT_GE(L.cells().slabs(), 4u);
+    // forEachOwner visits every particle once
+    std::vector<int> visits(box.P.size(), 0);
+    L.forEachOwner([&](std::size_t a) { ++visits[a]; });
+    EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), static_cast<long>(box.P.size()));
+}
+
+}  // namespace
+
+TEST(PairsOnce, RatesAreTheGathersToRoundOff2D) { everySetting<2>(30); }
+TEST(PairsOnce, RatesAreTheGathersToRoundOff3D) { everySetting<3>(9); }
+TEST(PairsOnce, EveryListedPairOnceInAdjacentSlabs2D) { eachPairListedOnce<2>(30); }
+TEST(PairsOnce, EveryListedPairOnceInAdjacentSlabs3D) { eachPairListedOnce<3>(9); }
