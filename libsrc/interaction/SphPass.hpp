@@ -76,18 +76,16 @@ public:
             Uc_.resize(n);
         }
         if constexpr (Viscosity::needsStress) T_.resize(n);
-        if constexpr (!Corrected) {
-            sigma_.resize(n);
-            xsph_.resize(n);
-        }
+        sigma_.resize(n);
+        if constexpr (!Corrected) xsph_.resize(n);
         if (s_.variableH) run<true>(in, out);
         else run<false>(in, out);
     }
 
     bool usesMomentMatrices() const override { return Corrected; }
     std::size_t bytesPerParticle() const override {
-        return sizeof(double) +
-               (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : sizeof(double) + sizeof(Vector<dim>)) +
+        return 4 * sizeof(double) +  // h, 1/h, p/rho^2, sigma
+               (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : sizeof(Vector<dim>)) +
                (Viscosity::needsStress ? sizeof(Tensor<dim>) : 0);
     }
 
@@ -104,13 +102,12 @@ private:
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
         out.limits.maxViscosity = viscosity_.nu();
         const bool diffusion = s_.densityDiffusion != SphSettings<dim>::Diffusion::none;
-        if constexpr (!Corrected) {
-            if (s_.eachPairOnce) {
-                if constexpr (needsGather) gatherOnce<VarH>(in, out);
-                if (diffusion) fusedOnce<VarH, true>(in, out);
-                else fusedOnce<VarH, false>(in, out);
-                return;
-            }
+        if (s_.eachPairOnce) {
+            if constexpr (Corrected) gather<VarH>(in, out);  // each particle's own C_a first
+            else if constexpr (needsGather) gatherOnce<VarH>(in, out);
+            if (diffusion) fusedOnce<VarH, true>(in, out);
+            else fusedOnce<VarH, false>(in, out);
+            return;
         }
         if constexpr (needsGather) gather<VarH>(in, out);
         if (diffusion) fused<VarH, true>(in, out);
@@ -154,15 +151,19 @@ private:
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
-    //- Continuity, momentum, XSPH and the time-step bound, each pair once (uncorrected passes; the
-    //  same terms as fused() with the plain gradient).
+    //- Continuity, momentum, XSPH and the time-step bound, each pair once: the same terms as fused().
+    //  Without the correction one evaluation of the pair term S_ab serves both particles; with it
+    //  G_ab (C_a) and G_ba (C_b) are both formed once, and the viscous term, not antisymmetric with
+    //  corrected gradients, is evaluated for each side. The corrected self term b = a is the owner's.
     template <bool VarH, bool Diffusion>
     void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
-        const bool conservative = s_.momentum != SphSettings<dim>::Momentum::consistent;
+        using Momentum = typename SphSettings<dim>::Momentum;
+        const bool conservative = s_.momentum != Momentum::consistent;
+        const bool blended = Corrected && s_.momentum == Momentum::stabilised;
         const bool boundaryContinuity = s_.boundaryContinuity, freeSlip = s_.freeSlipWalls;
         const double backstop2 = s_.wallBackstop * s_.wallBackstop, c02 = s_.eos.c0 * s_.eos.c0;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
@@ -174,16 +175,34 @@ private:
         for (std::size_t a = 0; a < n; ++a) {
             out.drhodt[a] = 0;
             out.dudt[a].setZero();
-            xsph_[a].setZero();
             sigma_[a] = 0;
+            if constexpr (!Corrected) xsph_[a].setZero();
         }
+        auto stress = [&](std::size_t a) -> const Tensor<dim>* {
+            if constexpr (Viscosity::needsStress) return &T_[a];
+            else return &zero;
+        };
         in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
             // a receives continuity (and sigma) if fluid or where boundaries integrate it, momentum if fluid
             const bool fluidA = P.type[a] == fluid, ratesA = fluidA || boundaryContinuity;
-            const Vector<dim> x_a = P.x[a], u_a = P.u[a];
+            const Vector<dim> x_a = P.x[a], u_a = velocity(P, a);
             const double m_a = P.m[a], rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], Prho_a = pByRho2_[a];
+            const double V_a = m_a / rho_a;
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
+            if constexpr (Corrected) {
+                // the self term: u_aa = 0 and the conservative forms cancel; the consistent pressure
+                // and the SPS stress remain
+                if (fluidA && corrected_[a]) {
+                    const auto k = kernelFor<VarH>(a, a, k0);
+                    const Vector<dim> G_aa = gradient(a, Vector<dim>::Zero(), k.W(0), [] { return Vector<dim>::Zero(); });
+                    if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
+                    acc += viscosity_.acceleration(PairTerms<dim>{m_a, c_a, c_a, 1 / (2 * rho_a),
+                                                                  1 / (VarH ? 0.01 * k.h * k.h : eta2_0), k.h,
+                                                                  Vector<dim>::Zero(), Vector<dim>::Zero(), G_aa,
+                                                                  stress(a), stress(a)});
+                }
+            }
             in.neighbours.forEachUpper(a, [&](std::size_t b) MSPH_INLINE {
                 const Vector<dim> x_ab = x_a - P.x[b];
                 const double r2 = x_ab.squaredNorm();
@@ -191,51 +210,70 @@ private:
                 if (r2 >= k.support2) return;
                 const bool fluidB = P.type[b] == fluid, ratesB = fluidB || boundaryContinuity;
                 const double r = std::sqrt(r2), q = r * k.invh, dWdr = k.dWdr(q);
-                const Vector<dim> G_ab = r2 > 0 ? Vector<dim>(x_ab * (dWdr / r)) : Vector<dim>::Zero();
-                const Vector<dim> u_ab = u_a - P.u[b];
-                const double m_b = P.m[b], rho_b = P.rho[b];
+                const Vector<dim> plain = r2 > 0 ? Vector<dim>(x_ab * (dWdr / r)) : Vector<dim>::Zero();
+                const Vector<dim> u_ab = u_a - velocity(P, b);
+                const double m_b = P.m[b], rho_b = P.rho[b], p_b = in.p[b];
                 const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
-                const double uG = u_ab.dot(G_ab), s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
-                if (ratesA) {
-                    drho += m_b * uG;
-                    sigma = std::max(sigma, s);
-                }
-                if (ratesB) {
-                    out.drhodt[b] += m_a * uG;
-                    sigma_[b] = std::max(sigma_[b], s);
-                }
+                const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
+                if (ratesA) sigma = std::max(sigma, s);
+                if (ratesB) sigma_[b] = std::max(sigma_[b], s);
                 if constexpr (Diffusion)
                     if (fluidA && fluidB && r2 > 0) {  // x_ab . grad_a W_ab = r dW/dr
                         const double d = diffusion * k.h * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) * r * dWdr * invR2eta2;
                         drho += (m_b / rho_b) * d;
                         out.drhodt[b] -= (m_a / rho_a) * d;
                     }
-                // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
-                const double pressure = conservative ? (p_a + in.p[b]) / (rho_a * rho_b) : Prho_a + pByRho2_[b];
-                Vector<dim> S = -pressure * G_ab;
                 const double invRhoSum = 1 / (rho_a + rho_b);
-                if (!freeSlip || (fluidA && fluidB)) {  // free-slip walls exert no viscous force
-                    const Tensor<dim>* T_a = &zero;
-                    const Tensor<dim>* T_b = &zero;
-                    if constexpr (Viscosity::needsStress) {
-                        T_a = &T_[a];
-                        T_b = &T_[b];
+                const bool viscous = !freeSlip || (fluidA && fluidB);  // free-slip walls exert no viscous force
+                if constexpr (Corrected) {
+                    const double W = k.W(q);
+                    const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, [&] { return plain; }) : plain;
+                    const Vector<dim> G_ba = fluidB ? gradient(b, -x_ab, W, [&] { return Vector<dim>(-plain); })
+                                                    : Vector<dim>(-plain);
+                    if (ratesA) drho += m_b * u_ab.dot(G_ab);
+                    if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
+                    if (conservative) {  // F_ab = V_a V_b (p_a G_ab - p_b G_ba): du_a -= F / m_a, du_b += F / m_b
+                        const double VV = V_a * (m_b / rho_b);
+                        const Vector<dim> F = blended ? Vector<dim>((0.5 * VV) * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
+                                                      : Vector<dim>(VV * (p_a * G_ab - p_b * G_ba));
+                        if (fluidA) acc -= F / m_a;
+                        if (fluidB) out.dudt[b] += F / m_b;
+                    } else {
+                        const double pressure = Prho_a + pByRho2_[b];
+                        if (fluidA) acc -= (m_b * pressure) * G_ab;
+                        if (fluidB) out.dudt[b] -= (m_a * pressure) * G_ba;
                     }
-                    S += viscosity_.acceleration(
-                        PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, T_a, T_b});
+                    if (viscous) {
+                        if (fluidA)
+                            acc += viscosity_.acceleration(
+                                PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, stress(a), stress(b)});
+                        if (fluidB)
+                            out.dudt[b] += viscosity_.acceleration(PairTerms<dim>{
+                                m_a, in.c[b], c_a, invRhoSum, invR2eta2, k.h, -x_ab, -u_ab, G_ba, stress(b), stress(a)});
+                    }
+                } else {
+                    const double uG = u_ab.dot(plain);
+                    if (ratesA) drho += m_b * uG;
+                    if (ratesB) out.drhodt[b] += m_a * uG;
+                    // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
+                    const double pressure = conservative ? (p_a + p_b) / (rho_a * rho_b) : Prho_a + pByRho2_[b];
+                    Vector<dim> S = -pressure * plain;
+                    if (viscous)
+                        S += viscosity_.acceleration(
+                            PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, stress(a), stress(b)});
+                    if (fluidA) acc += m_b * S;
+                    if (fluidB) out.dudt[b] -= m_a * S;
+                    if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
+                        const Vector<dim> X = (2 * invRhoSum * k.W(q)) * u_ab;
+                        xsph -= m_b * X;
+                        xsph_[b] += m_a * X;
+                    }
                 }
-                if (fluidA) acc += m_b * S;
-                if (fluidB) out.dudt[b] -= m_a * S;
                 if (backstop2 > 0 && fluidA != fluidB && r2 < backstop2 && r2 > 0) {
                     const double q2 = backstop2 / r2;  // (r0/r)^2; pushes the fluid particle off the wall one
                     const Vector<dim> push = (c02 * (q2 * q2 - q2) / r2) * x_ab;
                     if (fluidA) acc += push;
                     else out.dudt[b] -= push;
-                }
-                if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
-                    const Vector<dim> X = (2 * invRhoSum * k.W(q)) * u_ab;
-                    xsph -= m_b * X;
-                    xsph_[b] += m_a * X;
                 }
             });
             if (ratesA) {
@@ -244,7 +282,7 @@ private:
             }
             if (fluidA) {
                 out.dudt[a] += acc;
-                xsph_[a] += xsph;
+                if constexpr (!Corrected) xsph_[a] += xsph;
             }
         });
         double dtCFL = 1e300, maxForce = 0;
@@ -254,7 +292,8 @@ private:
             if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, h_[a] / (in.c[a] + sigma_[a]));
             if (fluidA) {
                 out.dudt[a] += s_.g;
-                out.U[a] = P.u[a] + epsilon * xsph_[a];
+                if constexpr (Corrected) out.U[a] = Uc_[a];
+                else out.U[a] = P.u[a] + epsilon * xsph_[a];
                 maxForce = std::max(maxForce, out.dudt[a].norm());
             } else {
                 out.U[a] = P.u[a];

@@ -4,7 +4,8 @@
 // rates must be those of the gather (every particle over all its neighbours,
 // eachPairOnce false) to round-off, for every viscosity model, both momentum
 // forms, density diffusion, variable h, free-slip walls with the backstop,
-// and boundaries with and without continuity. And the list behind it: every
+// and boundaries with and without continuity, without and with the kernel
+// correction (each momentum form). And the list behind it: every
 // listed pair appears exactly once among the owners' upper neighbours, in
 // the owner's slab or the next one.
 #include "particles/ParticleGenerators.hpp"
@@ -62,29 +63,32 @@ struct Box {
         std::vector<double> drhodt;
         std::vector<Vector<dim>> dudt, U;
         StepLimits limits;
+        long fallbacks;
     };
 
-    Rates run(const std::string& model, bool once) {
+    Rates run(const std::string& model, bool once, const std::string& correction = "none") {
         const std::size_t n = P.size();
         Rates r{std::vector<double>(n, 7.0), std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)),
-                std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)), {}};
+                std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)), {}, 0};
         s.eachPairOnce = once;
         const Dictionary turbulence =
             Dictionary::parse("model " + model + ";\nlaminarCoeffs { nu 1e-3; }\n", "turbulenceProperties");
-        const auto* f = InteractionPass<dim>::table().find(s.kernel + "/" + model + "/none");
+        const auto* f = InteractionPass<dim>::table().find(s.kernel + "/" + model + "/" + correction);
         EXPECT_NE(f, nullptr);
         auto pass = (*f)(s, turbulence);
         PassOutput<dim> out{r.drhodt, r.dudt, r.U};
         pass->compute(PassInput<dim>{P, p, c, neighbours}, out);
         r.limits = out.limits;
+        r.fallbacks = out.fallbacks;
         return r;
     }
 };
 
 //- The largest difference between the two evaluations, relative to each field's largest magnitude.
 template <int dim>
-void sameAsGather(Box<dim>& box, const std::string& model, const std::string& what) {
-    const auto gather = box.run(model, false), once = box.run(model, true);
+void sameAsGather(Box<dim>& box, const std::string& model, const std::string& what,
+                  const std::string& correction = "none") {
+    const auto gather = box.run(model, false, correction), once = box.run(model, true, correction);
     double rhoScale = 0, uScale = 0, UScale = 0, rhoErr = 0, uErr = 0, UErr = 0;
     for (std::size_t a = 0; a < box.P.size(); ++a) {
         rhoScale = std::max(rhoScale, std::abs(gather.drhodt[a]));
@@ -94,8 +98,12 @@ void sameAsGather(Box<dim>& box, const std::string& model, const std::string& wh
         uErr = std::max(uErr, (gather.dudt[a] - once.dudt[a]).norm());
         UErr = std::max(UErr, (gather.U[a] - once.U[a]).norm());
     }
-    const std::string where = std::to_string(dim) + "D " + model + ", " + what;
+    const std::string where = std::to_string(dim) + "D " + model + ", " + correction + ", " + what;
     EXPECT_GT(rhoScale, 1) << where;
+    if (correction != "none") {
+        EXPECT_GT(once.fallbacks, 0) << where << ": the Shepard fall-back must be exercised";
+        EXPECT_LT(once.fallbacks, static_cast<long>(box.P.size()) / 4) << where;
+    }
     EXPECT_LT(rhoErr, 1e-12 * rhoScale) << where << ": d rho/dt";
     EXPECT_LT(uErr, 1e-12 * uScale) << where << ": du/dt";
     EXPECT_LT(UErr, 1e-12 * UScale) << where << ": U";
@@ -122,6 +130,23 @@ void everySetting(int n) {
         sameAsGather(box, model, "variable h, diffusion, free slip, backstop");
         box.s.boundaryContinuity = false;
         sameAsGather(box, model, "variable h, diffusion, free slip, backstop, no boundary continuity");
+    }
+    // the corrected passes (a threshold that makes some particles fall back to Shepard)
+    for (const char* model : {"artificial", "laminar", "laminarSPS"}) {
+        Box<dim> box(n);
+        box.s.minReciprocalCondition = 0.1;
+        for (Momentum m : {Momentum::consistent, Momentum::conservative, Momentum::stabilised}) {
+            box.s.momentum = m;
+            sameAsGather(box, model, "momentum form " + std::to_string(static_cast<int>(m)), "completeness");
+        }
+        box.s.densityDiffusion = Diffusion::fourtakas;
+        box.s.variableH = true;
+        box.s.freeSlipWalls = true;
+        box.s.wallBackstop = 0.7 * box.s.dx;
+        sameAsGather(box, model, "stabilised, variable h, diffusion, free slip, backstop", "completeness");
+        box.s.momentum = Momentum::consistent;
+        box.s.boundaryContinuity = false;
+        sameAsGather(box, model, "consistent, ..., no boundary continuity", "completeness");
     }
 }
 
