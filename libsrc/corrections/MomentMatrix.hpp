@@ -66,6 +66,16 @@ struct SymmetricMoments {
         }
         return y;
     }
+    //- Rows 1..d of C p (the corrected gradient's part).
+    MSPH_INLINE Vector<dim> timesTail(const MomentVector<dim>& p) const {
+        Vector<dim> y;
+        for (int i = 1; i < n; ++i) {
+            double s = 0;
+            for (int j = 0; j < n; ++j) s += (*this)(i, j) * p[j];
+            y[i - 1] = s;
+        }
+        return y;
+    }
     //- The first column (= row): C e0.
     MomentVector<dim> col0() const { return v.template head<n>(); }
     MomentMatrix<dim> full() const {

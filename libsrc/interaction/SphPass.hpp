@@ -187,7 +187,6 @@ private:
             const bool fluidA = P.type[a] == fluid, ratesA = fluidA || boundaryContinuity;
             const Vector<dim> x_a = P.x[a], u_a = velocity(P, a);
             const double m_a = P.m[a], rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], Prho_a = pByRho2_[a];
-            const double V_a = m_a / rho_a;
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
             if constexpr (Corrected) {
@@ -232,12 +231,12 @@ private:
                                                     : Vector<dim>(-plain);
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
                     if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
-                    if (conservative) {  // F_ab = V_a V_b (p_a G_ab - p_b G_ba): du_a -= F / m_a, du_b += F / m_b
-                        const double VV = V_a * (m_b / rho_b);
-                        const Vector<dim> F = blended ? Vector<dim>((0.5 * VV) * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
-                                                      : Vector<dim>(VV * (p_a * G_ab - p_b * G_ba));
-                        if (fluidA) acc -= F / m_a;
-                        if (fluidB) out.dudt[b] += F / m_b;
+                    if (conservative) {  // F_ab = V_a V_b D: du_a -= F / m_a = (m_b / (rho_a rho_b)) D, du_b += F / m_b
+                        const Vector<dim> D = blended ? Vector<dim>(0.5 * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
+                                                      : Vector<dim>(p_a * G_ab - p_b * G_ba);
+                        const double invRhoRho = 1 / (rho_a * rho_b);
+                        if (fluidA) acc -= (m_b * invRhoRho) * D;
+                        if (fluidB) out.dudt[b] += (m_a * invRhoRho) * D;
                     } else {
                         const double pressure = Prho_a + pByRho2_[b];
                         if (fluidA) acc -= (m_b * pressure) * G_ab;
@@ -379,7 +378,7 @@ private:
         if constexpr (Corrected) {
             if (corrected_[a]) {
                 const double invh = invh_[a];
-                return (W * invh) * C_[a].times(momentVector<dim>(x_ab, invh)).template tail<dim>();
+                return (W * invh) * C_[a].timesTail(momentVector<dim>(x_ab, invh));
             }
         }
         return plain();

@@ -3,6 +3,10 @@
 
 #include <Eigen/Core>
 
+// Forces a small function into the pair loop that calls it (GCC leaves the
+// pair lambdas and what they call out of line otherwise: a call per pair).
+#define MSPH_INLINE __attribute__((always_inline))
+
 namespace msph {
 
 template <int dim>

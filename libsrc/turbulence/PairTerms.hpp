@@ -3,9 +3,6 @@
 
 #include "particles/Vector.hpp"
 
-// The pair loop and what it calls per pair are inlined into one loop body
-// (GCC left the large lambda an out-of-line call per pair).
-#define MSPH_INLINE __attribute__((always_inline))
 
 namespace msph {
 

@@ -6,6 +6,9 @@
 //               velocity-Verlet step is two right-hand sides. Counters: time
 //               per accepted pair (r < 2h; what a pass evaluates), pairs per
 //               particle, bytes per particle with their breakdown.
+//   gather:     the same pass with each particle gathering over all its
+//               neighbours (every pair evaluated twice), against which the
+//               default (each pair once) was chosen.
 //   neighbours: one sorted build of the neighbour list (cells, reorder, list).
 // Real time, median of 5 repetitions.
 #include "particles/ParticleGenerators.hpp"
@@ -72,8 +75,9 @@ struct Block {
 };
 
 template <int dim>
-void pass(benchmark::State& state, const std::string& model, const std::string& correction) {
+void pass(benchmark::State& state, const std::string& model, const std::string& correction, bool once = true) {
     Block<dim> block(static_cast<int>(state.range(0)));
+    block.s.eachPairOnce = once;
     if (correction == "completeness") block.s.momentum = SphSettings<dim>::Momentum::stabilised;  // the tutorial's
     const auto* factory = InteractionPass<dim>::table().find("cubicSpline/" + model + "/" + correction);
     if (!factory) {
@@ -114,9 +118,12 @@ void neighbours(benchmark::State& state) {
 
 void pass2D(benchmark::State& state, const char* model, const char* correction) { pass<2>(state, model, correction); }
 void pass3D(benchmark::State& state, const char* model, const char* correction) { pass<3>(state, model, correction); }
+//- The same passes with every particle gathering over all its neighbours (eachPairOnce false): twice the pair work.
+void gather2D(benchmark::State& state, const char* model, const char* correction) { pass<2>(state, model, correction, false); }
+void gather3D(benchmark::State& state, const char* model, const char* correction) { pass<3>(state, model, correction, false); }
 
 // SPH: artificial viscosity; SPH-T: laminar + SPS; mSPH-T-K: laminar + SPS with the
-// completeness correction (the gather pass and the fused pass), conservative form.
+// completeness correction (the gather pass and the fused pass), stabilised form (the tutorials' own).
 #define MSPH_BENCH(name, ...) \
     BENCHMARK_CAPTURE(name, __VA_ARGS__)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond)
 MSPH_BENCH(pass2D, SPH, "artificial", "none")->Arg(100)->Arg(316)->Arg(1000);
@@ -125,6 +132,10 @@ MSPH_BENCH(pass2D, mSPH_T_K, "laminarSPS", "completeness")->Arg(100)->Arg(316)->
 MSPH_BENCH(pass3D, SPH, "artificial", "none")->Arg(22)->Arg(46)->Arg(100);
 MSPH_BENCH(pass3D, SPH_T, "laminarSPS", "none")->Arg(22)->Arg(46);
 MSPH_BENCH(pass3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(22)->Arg(46)->Arg(100);
+MSPH_BENCH(gather2D, SPH, "artificial", "none")->Arg(316);
+MSPH_BENCH(gather2D, mSPH_T_K, "laminarSPS", "completeness")->Arg(316);
+MSPH_BENCH(gather3D, SPH, "artificial", "none")->Arg(46);
+MSPH_BENCH(gather3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(46);
 BENCHMARK_TEMPLATE(neighbours, 2)->Arg(100)->Arg(316)->Arg(1000)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(neighbours, 3)->Arg(22)->Arg(46)->Arg(100)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
