@@ -151,6 +151,25 @@ private:
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
+    //- What the fused passes read of the settings, once per pass.
+    struct FusedConstants {
+        double eta2_0, epsilon;
+        bool conservative, blended, boundaryContinuity, freeSlip;
+        double backstop2, c02;  // wall backstop r0^2 and c0^2
+        // density diffusion: 2 delta c0 (times h_ab), and the hydrostatic slope rho0 g / c0^2 (Fourtakas) or 0
+        double diffusion;
+        Vector<dim> hydrostatic;
+        explicit FusedConstants(const SphSettings<dim>& s)
+            : eta2_0(s.eta2), epsilon(s.xsphEpsilon),
+              conservative(s.momentum != SphSettings<dim>::Momentum::consistent),
+              blended(Corrected && s.momentum == SphSettings<dim>::Momentum::stabilised),
+              boundaryContinuity(s.boundaryContinuity), freeSlip(s.freeSlipWalls),
+              backstop2(s.wallBackstop * s.wallBackstop), c02(s.eos.c0 * s.eos.c0), diffusion(2 * s.delta * s.eos.c0),
+              hydrostatic(s.densityDiffusion == SphSettings<dim>::Diffusion::fourtakas
+                              ? Vector<dim>(s.rho0 * s.g / (s.eos.c0 * s.eos.c0))
+                              : Vector<dim>::Zero()) {}
+    };
+
     //- Continuity, momentum, XSPH and the time-step bound, each pair once: the same terms as fused().
     //  Without the correction one evaluation of the pair term S_ab serves both particles; with it
     //  G_ab (C_a) and G_ba (C_b) are both formed once, and the viscous term, not antisymmetric with
@@ -160,17 +179,10 @@ private:
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
-        const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
-        using Momentum = typename SphSettings<dim>::Momentum;
-        const bool conservative = s_.momentum != Momentum::consistent;
-        const bool blended = Corrected && s_.momentum == Momentum::stabilised;
-        const bool boundaryContinuity = s_.boundaryContinuity, freeSlip = s_.freeSlipWalls;
-        const double backstop2 = s_.wallBackstop * s_.wallBackstop, c02 = s_.eos.c0 * s_.eos.c0;
+        const FusedConstants f(s_);
+        const auto& [eta2_0, epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
+                     hydrostatic] = f;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
-        const double diffusion = 2 * s_.delta * s_.eos.c0;
-        const Vector<dim> hydrostatic = s_.densityDiffusion == SphSettings<dim>::Diffusion::fourtakas
-                                            ? Vector<dim>(s_.rho0 * s_.g / (s_.eos.c0 * s_.eos.c0))
-                                            : Vector<dim>::Zero();
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
             out.drhodt[a] = 0;
@@ -389,18 +401,10 @@ private:
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
-        const double eta2_0 = s_.eta2, epsilon = s_.xsphEpsilon;
-        using Momentum = typename SphSettings<dim>::Momentum;
-        const bool conservative = s_.momentum != Momentum::consistent, boundaryContinuity = s_.boundaryContinuity;
-        const bool blended = Corrected && s_.momentum == Momentum::stabilised;
-        const bool freeSlip = s_.freeSlipWalls;
-        const double backstop2 = s_.wallBackstop * s_.wallBackstop, c02 = s_.eos.c0 * s_.eos.c0;
+        const FusedConstants f(s_);
+        const auto& [eta2_0, epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
+                     hydrostatic] = f;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
-        // density diffusion: 2 delta c0 (times h_ab), and the hydrostatic slope rho0 g / c0^2 (Fourtakas) or 0
-        const double diffusion = 2 * s_.delta * s_.eos.c0;
-        const Vector<dim> hydrostatic = s_.densityDiffusion == SphSettings<dim>::Diffusion::fourtakas
-                                            ? Vector<dim>(s_.rho0 * s_.g / (s_.eos.c0 * s_.eos.c0))
-                                            : Vector<dim>::Zero();
         double dtCFL = 1e300, maxForce = 0;
 
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
