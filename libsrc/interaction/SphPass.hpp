@@ -98,6 +98,19 @@ private:
         else return k0;
     }
 
+    //- eta^2 of the pair's smoothing length: 0.01 h_ab^2 (the settings' value with constant h).
+    template <bool VarH>
+    double eta2For(const KernelAt<Kernel, dim>& k) const {
+        if constexpr (VarH) return 0.01 * k.h * k.h;
+        else return s_.eta2;
+    }
+
+    //- T_a = tau_a / rho_a^2 from grad u_a (stress() is tau / rho), and the largest eddy viscosity so far.
+    void setStress(std::size_t a, const Tensor<dim>& gradU, double rho_a, double& maxNu_t) {
+        T_[a] = (1 / rho_a) * viscosity_.stress(gradU);
+        maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+    }
+
     template <bool VarH>
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
         out.limits.maxViscosity = viscosity_.nu();
@@ -139,9 +152,7 @@ private:
         };
         auto finish = [&](std::size_t a, double& maxNu_t) {
             if (P.type[a] != fluid) return;
-            const Tensor<dim> gradU = T_[a];
-            T_[a] = (1 / P.rho[a]) * viscosity_.stress(gradU);  // stress() is tau / rho: the pair term uses tau / rho^2
-            maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+            setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
         };
         const double maxNu_t = in.neighbours.sweepOwners(0.0, start, owner, finish,
                                                          [](double x, double y) { return std::max(x, y); });
@@ -151,14 +162,14 @@ private:
 
     //- What the fused passes read of the settings, once per pass.
     struct FusedConstants {
-        double eta2_0, epsilon;
+        double epsilon;
         bool conservative, blended, boundaryContinuity, freeSlip;
         double backstop2, c02;  // wall backstop r0^2 and c0^2
         // density diffusion: 2 delta c0 (times h_ab), and the hydrostatic slope rho0 g / c0^2 (Fourtakas) or 0
         double diffusion;
         Vector<dim> hydrostatic;
         explicit FusedConstants(const SphSettings<dim>& s)
-            : eta2_0(s.eta2), epsilon(s.xsphEpsilon),
+            : epsilon(s.xsphEpsilon),
               conservative(s.momentum != SphSettings<dim>::Momentum::consistent),
               blended(Corrected && s.momentum == SphSettings<dim>::Momentum::stabilised),
               boundaryContinuity(s.boundaryContinuity), freeSlip(s.freeSlipWalls),
@@ -177,7 +188,7 @@ private:
         const auto& P = in.particles;
         const KernelAt<Kernel, dim> k0(s_.h);
         const FusedConstants f(s_);
-        const auto& [eta2_0, epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
+        const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
         auto start = [&](std::size_t a) {
@@ -205,7 +216,7 @@ private:
                     const Vector<dim> G_aa = gradient(a, Vector<dim>::Zero(), k.W(0), [] { return Vector<dim>::Zero(); });
                     if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
                     acc += viscosity_.acceleration(PairTerms<dim>{m_a, c_a, c_a, 1 / (2 * rho_a),
-                                                                  1 / (VarH ? 0.01 * k.h * k.h : eta2_0), k.h,
+                                                                  1 / eta2For<VarH>(k), k.h,
                                                                   Vector<dim>::Zero(), Vector<dim>::Zero(), G_aa,
                                                                   stress(a), stress(a)});
                 }
@@ -220,7 +231,7 @@ private:
                 const Vector<dim> plain = r2 > 0 ? Vector<dim>(x_ab * (dWdr / r)) : Vector<dim>::Zero();
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b], p_b = in.p[b];
-                const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
+                const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
                 const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
                 if (ratesA) sigma = std::max(sigma, s);
                 if (ratesB) sigma_[b] = std::max(sigma_[b], s);
@@ -376,8 +387,7 @@ private:
                 plainVelocityGradient();
             }
             if constexpr (Viscosity::needsStress) {
-                T_[a] = (1 / rho_a) * viscosity_.stress(gradU);  // stress() is tau / rho: the pair term uses tau / rho^2
-                maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+                setStress(a, gradU, rho_a, maxNu_t);
             }
         }
         out.fallbacks = fallbacks;
@@ -402,7 +412,7 @@ private:
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         const FusedConstants f(s_);
-        const auto& [eta2_0, epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
+        const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
         double dtCFL = 1e300, maxForce = 0;
@@ -445,7 +455,7 @@ private:
                 const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain();
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];
-                const double invR2eta2 = 1 / (r2 + (VarH ? 0.01 * k.h * k.h : eta2_0));
+                const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
                 drho += m_b * u_ab.dot(G_ab);
                 sigma = std::max(sigma, std::abs(k.h * u_ab.dot(x_ab) * invR2eta2));
                 if (!fluidA) return;

@@ -111,16 +111,18 @@ public:
     //- Slabs: the cells that share the slowest axis' coordinate. Particles
     //  binned in 3^dim neighbouring cells lie in the same or adjacent slabs.
     std::size_t slabs() const { return static_cast<std::size_t>(dims_[axes_[dim - 1]]); }
-    std::size_t slabOf(std::size_t a) const { return cellOf_[a] / ((cellStart_.size() - 1) / slabs()); }
+    std::size_t slabOf(std::size_t a) const { return cellOf_[a] / cellsPerSlab(); }
     //- Call f(a) for every particle binned in slab s, in cell order.
     template <class F>
     void forEachInSlab(std::size_t s, F&& f) const {
-        const std::size_t perSlab = (cellStart_.size() - 1) / slabs();
+        const std::size_t perSlab = cellsPerSlab();
         for (std::size_t k = cellStart_[s * perSlab], end = cellStart_[(s + 1) * perSlab]; k < end; ++k) f(sorted_[k]);
     }
 
 private:
     using Coords = std::array<std::int64_t, dim>;
+
+    std::size_t cellsPerSlab() const { return (cellStart_.size() - 1) / slabs(); }
 
     Coords cellCoords(const Vector<dim>& p) const {
         Coords c;
