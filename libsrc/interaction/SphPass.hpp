@@ -37,8 +37,8 @@
 //   d rho_a += m_b u_ab . G_ab          d rho_b += m_a u_ab . G_ab
 //   du_a/dt += m_b S_ab                  du_b/dt -= m_a S_ab     (S_ab: pressure + viscous term per unit m_b)
 //   grad u_a += V_b O_ab                 grad u_b += V_a O_ab    (O_ab = u_ba (x) grad_a W_ab)
-// in one sweep over the neighbour list's owners (NeighbourList::sweepOwners),
-// which no two threads share; the corrected passes gather, each particle over its own
+// over the neighbour list's owners (NeighbourList::forEachOwner), which no
+// two threads share; the corrected passes gather, each particle over its own
 // neighbours, writing only its own values. Either way every particle's sums
 // are taken in an order fixed by the positions: the same for any thread count.
 #pragma once
@@ -131,9 +131,11 @@ private:
     template <bool VarH>
     void gatherOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
         const auto& P = in.particles;
+        const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
-        auto start = [&](std::size_t a) { T_[a].setZero(); };  // grad u first, then the stress
-        auto owner = [&](std::size_t a) MSPH_INLINE {
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) T_[a].setZero();  // grad u first, then the stress
+        in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
             const bool fluidA = P.type[a] == fluid;
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
             const double V_a = P.m[a] / P.rho[a];
@@ -149,13 +151,11 @@ private:
                 if (P.type[b] == fluid) T_[b].noalias() += V_a * O;
             });
             if (fluidA) T_[a] += gradU;
-        };
-        auto finish = [&](std::size_t a, double& maxNu_t) {
-            if (P.type[a] != fluid) return;
-            setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
-        };
-        const double maxNu_t = in.neighbours.sweepOwners(0.0, start, owner, finish,
-                                                         [](double x, double y) { return std::max(x, y); });
+        });
+        double maxNu_t = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxNu_t)
+        for (std::size_t a = 0; a < n; ++a)
+            if (P.type[a] == fluid) setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
         out.fallbacks = 0;
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
@@ -186,22 +186,24 @@ private:
     template <bool VarH, bool Diffusion>
     void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
         const auto& P = in.particles;
+        const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
         static const Tensor<dim> zero = Tensor<dim>::Zero();
-        auto start = [&](std::size_t a) {
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) {
             out.drhodt[a] = 0;
             out.dudt[a].setZero();
             sigma_[a] = 0;
             if constexpr (!Corrected) xsph_[a].setZero();
-        };
+        }
         auto stress = [&](std::size_t a) -> const Tensor<dim>* {
             if constexpr (Viscosity::needsStress) return &T_[a];
             else return &zero;
         };
-        auto owner = [&](std::size_t a) MSPH_INLINE {
+        in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
             // a receives continuity (and sigma) if fluid or where boundaries integrate it, momentum if fluid
             const bool fluidA = P.type[a] == fluid, ratesA = fluidA || boundaryContinuity;
             const Vector<dim> x_a = P.x[a], u_a = velocity(P, a);
@@ -302,27 +304,23 @@ private:
                 out.dudt[a] += acc;
                 if constexpr (!Corrected) xsph_[a] += xsph;
             }
-        };
-        struct Bounds {
-            double dtCFL = 1e300, maxForce = 0;
-        };
-        auto finish = [&](std::size_t a, Bounds& bounds) {
+        });
+        double dtCFL = 1e300, maxForce = 0;
+#pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
+        for (std::size_t a = 0; a < n; ++a) {
             const bool fluidA = P.type[a] == fluid;
-            if (fluidA || boundaryContinuity) bounds.dtCFL = std::min(bounds.dtCFL, h_[a] / (in.c[a] + sigma_[a]));
+            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, h_[a] / (in.c[a] + sigma_[a]));
             if (fluidA) {
                 out.dudt[a] += s_.g;
                 if constexpr (Corrected) out.U[a] = Uc_[a];
                 else out.U[a] = P.u[a] + epsilon * xsph_[a];
-                bounds.maxForce = std::max(bounds.maxForce, out.dudt[a].norm());
+                maxForce = std::max(maxForce, out.dudt[a].norm());
             } else {
                 out.U[a] = P.u[a];
             }
-        };
-        const Bounds bounds = in.neighbours.sweepOwners(Bounds{}, start, owner, finish, [](Bounds x, const Bounds& y) {
-            return Bounds{std::min(x.dtCFL, y.dtCFL), std::max(x.maxForce, y.maxForce)};
-        });
-        out.limits.dtCFL = bounds.dtCFL;
-        out.limits.maxForce = bounds.maxForce;
+        }
+        out.limits.dtCFL = dtCFL;
+        out.limits.maxForce = maxForce;
     }
 
     template <bool VarH>

@@ -10,7 +10,7 @@
 // Cells are numbered with the axis of most cells slowest: a slab (the cells
 // that share that axis' coordinate) is a contiguous range of the cell order,
 // and the longest axis gives the most slabs to share among threads (see
-// NeighbourList::sweepOwners). Within a slab the other axes run as usual,
+// NeighbourList::forEachOwner). Within a slab the other axes run as usual,
 // the lowest fastest.
 #pragma once
 

@@ -19,7 +19,7 @@
 // Each pair once: a's list is in (cell, index) order, so the b after a in
 // that order (forEachUpper) list every pair exactly once, owned by the
 // earlier of the two. b then lies in a's slab of cells or the next one
-// (CellList), so sweepOwners runs the even slabs in parallel, then the
+// (CellList), so forEachOwner sweeps the even slabs in parallel, then the
 // odd ones: two owners running at once never share a particle, and each
 // particle receives its contributions in an order fixed by the positions
 // alone, the same for any thread count.
@@ -96,45 +96,16 @@ public:
         for (std::size_t k = upper_[a], end = start_[a + 1]; k < end; ++k) f(static_cast<std::size_t>(b_[k]));
     }
 
-    //- One parallel sweep over the owners: owner(a) for every particle, such
-    //  that no two calls running at once touch a common particle through
-    //  forEachUpper (the even slabs first, then the odd ones, each slab on one
-    //  thread in cell order); start(a) for every particle before any owner
-    //  touches it, finish(a, local) after the last one has. Each thread folds
-    //  its finished particles into its own copy of `init`; the copies are
-    //  combined at the end, so combine must not depend on their order (min,
-    //  max). Two barriers in all: the rates of a pass need no loops of their own.
-    template <class Local, class Start, class Owner, class Finish, class Combine>
-    Local sweepOwners(const Local& init, Start&& start, Owner&& owner, Finish&& finish, Combine&& combine) const {
+    //- Call owner(a) for every particle, in parallel, such that no two calls
+    //  running at once touch a common particle through forEachUpper: the even
+    //  slabs first, then the odd ones, each slab on one thread in cell order.
+    template <class F>
+    void forEachOwner(F&& owner) const {
         const std::size_t slabs = cells_.slabs();
-        Local result = init;
-#pragma omp parallel
-        {
-            Local mine = init;
-            auto finishSlab = [&](std::size_t s) { cells_.forEachInSlab(s, [&](std::size_t a) { finish(a, mine); }); };
-            // an even slab's owners write into it and the next slab: start both first
-#pragma omp for schedule(dynamic, 1)
-            for (std::size_t s = 0; s < slabs; s += 2) {
-                cells_.forEachInSlab(s, start);
-                if (s + 1 < slabs) cells_.forEachInSlab(s + 1, start);
-                cells_.forEachInSlab(s, owner);
-            }
-            // after an odd slab's owners, it and the next slab are complete (slab 0 since the even sweep)
-#pragma omp for schedule(dynamic, 1)
-            for (std::size_t s = 1; s < slabs; s += 2) {
-                cells_.forEachInSlab(s, owner);
-                finishSlab(s);
-                if (s + 1 < slabs) finishSlab(s + 1);
-                if (s == 1) finishSlab(0);
-            }
-            if (slabs == 1) {
-#pragma omp single
-                finishSlab(0);
-            }
-#pragma omp critical(msphSweepOwners)
-            result = combine(result, mine);
+        for (std::size_t parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1)
+            for (std::size_t s = parity; s < slabs; s += 2) cells_.forEachInSlab(s, owner);
         }
-        return result;
     }
 
     long builds() const { return builds_; }

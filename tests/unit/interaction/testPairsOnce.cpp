@@ -1,5 +1,5 @@
 // Each pair once: the uncorrected passes evaluate every pair once for both
-// particles (NeighbourList::sweepOwners / forEachUpper). On a jittered fluid
+// particles (NeighbourList::forEachOwner / forEachUpper). On a jittered fluid
 // block in a wall box, with random velocities, densities and pressures, the
 // rates must be those of the gather (every particle over all its neighbours,
 // eachPairOnce false) to round-off, for every viscosity model, both momentum
@@ -16,7 +16,6 @@
 
 #include <omp.h>
 
-#include <atomic>
 #include <random>
 #include <set>
 
@@ -172,27 +171,10 @@ void eachPairListedOnce(int n) {
     EXPECT_EQ(listed, upper);
     EXPECT_EQ(farSlab, 0) << "an upper neighbour outside its owner's slab and the next";
     EXPECT_GE(L.cells().slabs(), 4u);
-    // sweepOwners: every particle started, owned and finished once, in that order, and each
-    // particle's last touch (as owner or upper neighbour) before its finish
-    const std::size_t N = box.P.size();
-    std::vector<int> started(N, 0), owned(N, 0), finished(N, 0);
-    std::atomic<long> touchedOutside = 0;
-    const long count = L.sweepOwners(
-        0L, [&](std::size_t a) { ++started[a]; },
-        [&](std::size_t a) {
-            touchedOutside += !started[a] || finished[a];
-            ++owned[a];
-            L.forEachUpper(a, [&](std::size_t b) { touchedOutside += !started[b] || finished[b]; });
-        },
-        [&](std::size_t a, long& local) {
-            finished[a] += owned[a];
-            ++local;
-        },
-        [](long x, long y) { return x + y; });
-    EXPECT_EQ(count, static_cast<long>(N));
-    EXPECT_EQ(std::count(started.begin(), started.end(), 1), static_cast<long>(N));
-    EXPECT_EQ(std::count(finished.begin(), finished.end(), 1), static_cast<long>(N));
-    EXPECT_EQ(touchedOutside.load(), 0) << "a particle touched before its start or after its finish";
+    // forEachOwner visits every particle once
+    std::vector<int> visits(box.P.size(), 0);
+    L.forEachOwner([&](std::size_t a) { ++visits[a]; });
+    EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), static_cast<long>(box.P.size()));
 }
 
 }  // namespace
