@@ -1,10 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# One main for every unit test (main.cpp says why it sets the threads).
+add_library(msphTestMain STATIC main.cpp)
+target_link_libraries(msphTestMain PUBLIC msphCore GTest::gtest OpenMP::OpenMP_CXX)
+
 function(msph_unit_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LINK} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} msphTestMain)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
     ENVIRONMENT "MSPH_PROJECT_DIR=${CMAKE_SOURCE_DIR}"
