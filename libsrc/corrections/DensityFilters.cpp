@@ -1,5 +1,6 @@
-// mSPH: registers the density filters for every built-in kernel, 2D and 3D.
+// mSPH: registers the density filters and particle shifting for every built-in kernel, 2D and 3D.
 #include "corrections/DensityFilters.hpp"
+#include "corrections/ParticleShifting.hpp"
 
 #include "kernels/CubicSpline.hpp"
 #include "kernels/QuinticSpline.hpp"
@@ -16,6 +17,10 @@ void addFilters() {
     });
     DensityFilter<dim>::table().add(std::string(K<dim>::typeName) + "/completeness", [](const SphSettings<dim>& s) {
         return std::make_unique<ReinitialiseDensity<dim, K<dim>, true>>(s);
+    });
+    ParticleShifting<dim>::table().add(K<dim>::typeName, [](const SphSettings<dim>& s,
+                                                             const typename ParticleShifting<dim>::Coeffs& c) {
+        return std::make_unique<FickianShifting<dim, K<dim>>>(s, c);
     });
 }
 

@@ -40,6 +40,34 @@ std::unique_ptr<DensityFilter<dim>> DensityFilter<dim>::New(const SphSettings<di
 }
 
 template <int dim>
+Registry<typename ParticleShifting<dim>::Factory>& ParticleShifting<dim>::table() {
+    static Registry<Factory> r("particle-shifting models");
+    return r;
+}
+
+template <int dim>
+std::unique_ptr<ParticleShifting<dim>> ParticleShifting<dim>::New(const SphSettings<dim>& settings,
+                                                                  const Dictionary& schemes) {
+    if (!schemes.found("particleShifting")) return nullptr;
+    const Dictionary& d = schemes.subDict("particleShifting");
+    d.checkKeys({"type", "coefficient", "freeSurface"});
+    const std::string type = d.get<std::string>("type");
+    if (type == "none") return nullptr;
+    if (type != "fickian")
+        d.fatal(d.entry("type"), "unknown particle-shifting model '" + type + "'\nValid particle-shifting models are: none fickian");
+    const Coeffs c{d.getPositiveOrDefault("coefficient", 2.0),
+                   d.getPositiveOrDefault("freeSurface", dim == 2 ? 1.5 : 2.75)};
+    if (c.freeSurface >= dim)
+        d.fatal(d.entry("freeSurface"), "must be below " + std::to_string(dim) +
+                                            " (div r inside the fluid), found " + d.entry("freeSurface").valueText());
+    const Factory* f = table().find(settings.kernel);
+    if (!f)
+        d.fatal(d.entry("type"), "no compiled particle shifting for kernel '" + settings.kernel +
+                                     "' (is msphCorrections in the controlDict's libs?)\n" + table().validList());
+    return (*f)(settings, c);
+}
+
+template <int dim>
 Registry<typename BoundaryModel<dim>::Factory>& BoundaryModel<dim>::table() {
     static Registry<Factory> r("boundary models");
     return r;
@@ -75,6 +103,8 @@ std::vector<std::unique_ptr<FunctionObject<dim>>> FunctionObject<dim>::New(const
 
 template class DensityFilter<2>;
 template class DensityFilter<3>;
+template class ParticleShifting<2>;
+template class ParticleShifting<3>;
 template class BoundaryModel<2>;
 template class BoundaryModel<3>;
 template class FunctionObject<2>;

@@ -11,5 +11,6 @@
 #include "particles/BoundaryModel.hpp"
 #include "particles/DensityFilter.hpp"
 #include "particles/FunctionObject.hpp"
+#include "particles/ParticleShifting.hpp"
 #include "particles/SmoothingKernel.hpp"
 #include "particles/SphSettings.hpp"

@@ -29,7 +29,8 @@ msph_unit_test(testSolver SOURCES solver/testStillWater.cpp solver/testRotatingP
 add_dependencies(testSolver msphKernels msphCorrections msphTurbulence msphBoundaries msphSampling)
 target_compile_definitions(testSolver PRIVATE MSPH_BIN_DIR="${MSPH_PLATFORM_DIR}/bin")
 add_dependencies(testSolver blockParticles)
-msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp LINK msphInteraction)
+msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp
+  corrections/testShifting.cpp LINK msphInteraction)
 add_dependencies(testCorrections msphCorrections)
 msph_unit_test(testInteraction SOURCES interaction/testPairsOnce.cpp LINK msphInteraction)
 msph_unit_test(testTimeSchemes SOURCES timeSchemes/testTimeSchemes.cpp LINK msphTimeSchemes)

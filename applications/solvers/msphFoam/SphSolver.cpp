@@ -85,9 +85,11 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion",
-                 "densityFilter", "xsph", "timeScheme", "CFL", "boundary", "domain", "neighbourSkin"});
+                 "densityFilter", "particleShifting", "xsph", "timeScheme", "CFL", "boundary", "domain",
+                 "neighbourSkin"});
     neighbours_.setSkin(d.getPositiveOrDefault("neighbourSkin", 0.2) * s_.h);
     densityFilter_ = DensityFilter<dim>::New(s_, d);
+    shifting_ = ParticleShifting<dim>::New(s_, d);
     scheme_ = TimeScheme<dim>::New(d);
 }
 
@@ -293,6 +295,10 @@ void SphSolver<dim>::run() {
             updateNeighbours(false);
             fallbacks_ += densityFilter_->apply(P_, neighbours_);
             scheme_->stateChanged();
+        }
+        if (shifting_) {  // a small move of the positions: what the scheme carries stays (as DualSPHysics)
+            updateNeighbours(false);
+            shifting_->apply(P_, neighbours_, dt);
         }
 
         const double tOld = state_.time;

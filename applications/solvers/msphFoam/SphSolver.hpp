@@ -78,6 +78,7 @@ private:
     std::unique_ptr<TimeScheme<dim>> scheme_;
     std::unique_ptr<BoundaryModel<dim>> boundary_;
     std::unique_ptr<DensityFilter<dim>> densityFilter_;
+    std::unique_ptr<ParticleShifting<dim>> shifting_;
     long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
     bool sortNext_ = true;      // re-sort at the next step start (after a write: restarts reproduce the order)
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;

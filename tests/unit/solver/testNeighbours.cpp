@@ -191,6 +191,14 @@ TEST(Restart, ContinuedRunIsBitwiseTheUninterruptedOneForEachMethodAndScheme) {
         for (const char* scheme : {"predictorCorrector", "velocityVerlet", "rungeKutta4"}) restartIsBitwise(m, scheme, 2, "binary");
 }
 
+TEST(Restart, ContinuedRunIsBitwiseWithParticleShifting) {
+    // The shift is a pass on the state after each step: nothing carried, the same order of sums.
+    const Method shifted{"mSPH-T-K with particle shifting",
+                         methods[3].schemes + "particleShifting { type fickian; }\n", methods[3].turbulence};
+    restartIsBitwise(shifted, "velocityVerlet", 2, "binary");
+    restartIsBitwise(shifted, "predictorCorrector", 1, "binary");
+}
+
 TEST(Restart, ContinuedRunIsBitwiseOnOneThreadAndInAscii) {
     restartIsBitwise(methods[3], "velocityVerlet", 1, "binary");
     restartIsBitwise(methods[3], "predictorCorrector", 1, "ascii");

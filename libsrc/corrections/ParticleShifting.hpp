@@ -1,0 +1,75 @@
+// mSPH: Fickian particle shifting (Lind, Xu, Stansby & Rogers 2012, J.
+// Comput. Phys. 231:1499; the diffusion coefficient of Skillen, Lind,
+// Stansby & Rogers 2013, Comput. Methods Appl. Mech. Engrg. 265:163, as
+// DualSPHysics' `Shifting`). Not in the paper: an option, off by default.
+// After every full step, for each fluid particle a (b all, plain gradient):
+//   grad C_a = sum_b V_b grad_a W_ab                  (the gradient of the particle concentration)
+//   div r_a  = -sum_b V_b x_ab . grad_a W_ab          (dim inside the fluid, less at a free surface)
+//   delta r_a = -A h |u_a| dt grad C_a                where div r_a >= freeSurface, else 0
+// so particles move from crowded to sparse regions, by a distance of the
+// order of the step's own displacement times the disorder. A particle at a
+// free surface (div r below 1.5 in 2D, 2.75 in 3D, DualSPHysics' defaults)
+// is not moved: there grad C is the surface's, not disorder's. Boundary
+// particles are never moved; they count in C, so fluid next to a wall is
+// pushed off it, never through it. Velocity and density are not corrected
+// (first order in delta r, as DualSPHysics).
+//
+//   system/msphSchemes:
+//     particleShifting { type fickian; coefficient 2; freeSurface 1.5; }
+#pragma once
+
+#include "particles/SphModels.hpp"
+#include "kernels/KernelAt.hpp"
+
+#include <cmath>
+
+namespace msph {
+
+template <int dim, class Kernel>
+class FickianShifting final : public ParticleShifting<dim> {
+public:
+    FickianShifting(const SphSettings<dim>& s, const typename ParticleShifting<dim>::Coeffs& c) : s_(s), c_(c) {}
+
+    long apply(ParticleSet<dim>& P, const NeighbourList<dim>& neighbours, double dt) override {
+        const std::size_t n = P.size();
+        shift_.resize(n);
+        h_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
+        const KernelAt<Kernel, dim> k0(s_.h);
+        long surface = 0;
+#pragma omp parallel for schedule(static) reduction(+ : surface)
+        for (std::size_t a = 0; a < n; ++a) {
+            shift_[a].setZero();
+            if (P.type[a] != fluid) continue;
+            Vector<dim> gradC = Vector<dim>::Zero();
+            double divr = 0;
+            neighbours.forEach(a, [&](std::size_t b) {
+                const Vector<dim> x_ab = P.x[a] - P.x[b];
+                const KernelAt<Kernel, dim> k = s_.variableH ? KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b])) : k0;
+                const double r2 = x_ab.squaredNorm();
+                if (r2 >= k.support2 || r2 == 0) return;
+                const double r = std::sqrt(r2);
+                const double VdW = P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r;  // V_b grad_a W_ab = VdW x_ab
+                gradC += VdW * x_ab;
+                divr -= VdW * r2;
+            });
+            if (divr < c_.freeSurface) {
+                ++surface;
+                continue;
+            }
+            shift_[a] = (-c_.coefficient * h_[a] * P.u[a].norm() * dt) * gradC;
+        }
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a) P.x[a] += shift_[a];
+        return surface;
+    }
+
+private:
+    SphSettings<dim> s_;
+    typename ParticleShifting<dim>::Coeffs c_;
+    std::vector<Vector<dim>> shift_;
+    std::vector<double> h_;
+};
+
+}  // namespace msph
