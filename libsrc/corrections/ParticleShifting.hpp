@@ -5,14 +5,16 @@
 // After every full step, for each fluid particle a (b all, plain gradient):
 //   grad C_a = sum_b V_b grad_a W_ab                  (the gradient of the particle concentration)
 //   div r_a  = -sum_b V_b x_ab . grad_a W_ab          (dim inside the fluid, less at a free surface)
-//   delta r_a = -A h |u_a| dt grad C_a                where div r_a >= freeSurface, else 0
-// so particles move from crowded to sparse regions, by a distance of the
-// order of the step's own displacement times the disorder. A particle at a
-// free surface (div r below 1.5 in 2D, 2.75 in 3D, DualSPHysics' defaults)
-// is not moved: there grad C is the surface's, not disorder's. Boundary
-// particles are never moved; they count in C, so fluid next to a wall is
-// pushed off it, never through it. Velocity and density are not corrected
-// (first order in delta r, as DualSPHysics).
+//   delta r_a = -A h |u_a| dt f_a grad C_a,  f_a = min(1, (div r_a - t) / (dim - t))   where div r_a >= t, else 0
+// with |delta r_a| at most 0.1 dx, so particles move from crowded to sparse
+// regions, by a distance of the order of the step's own displacement times
+// the disorder. A particle at a free surface (div r below t = freeSurface:
+// 1.5 in 2D, 2.75 in 3D, DualSPHysics' defaults) is not moved: there grad C
+// is the surface's, not disorder's; below the surface the shift ramps up
+// with div r (DualSPHysics' factor), so the rows under it are not pushed
+// into it. Boundary particles are never moved; they count in C, so fluid
+// next to a wall is pushed off it, never through it. Velocity and density
+// are not corrected (first order in delta r, as DualSPHysics).
 //
 //   system/msphSchemes:
 //     particleShifting { type fickian; coefficient 2; freeSurface 1.5; }
@@ -21,6 +23,7 @@
 #include "particles/SphModels.hpp"
 #include "kernels/KernelAt.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace msph {
@@ -37,6 +40,7 @@ public:
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
         const KernelAt<Kernel, dim> k0(s_.h);
+        const double maxShift = 0.1 * s_.dx;
         long surface = 0;
 #pragma omp parallel for schedule(static) reduction(+ : surface)
         for (std::size_t a = 0; a < n; ++a) {
@@ -58,7 +62,10 @@ public:
                 ++surface;
                 continue;
             }
-            shift_[a] = (-c_.coefficient * h_[a] * P.u[a].norm() * dt) * gradC;
+            const double f = std::min(1.0, (divr - c_.freeSurface) / (dim - c_.freeSurface));
+            shift_[a] = (-c_.coefficient * h_[a] * P.u[a].norm() * dt * f) * gradC;
+            const double length = shift_[a].norm();
+            if (length > maxShift) shift_[a] *= maxShift / length;
         }
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) P.x[a] += shift_[a];

@@ -98,7 +98,7 @@ void regularisesADisorderedPatch(int n) {
     std::printf("%dD: disorder (std/mean of sum V W inside) %.4f -> %.4f after 20 shifts; largest shift %.3f dx\n", dim,
                 start, end, largest / patch.s.dx);
     EXPECT_LT(end, 0.5 * start);
-    EXPECT_LT(largest, 0.15 * patch.s.dx);  // A |u| dt (h |grad C|) with A = 2, |u| dt = 0.1 dx, h |grad C| < 0.75
+    EXPECT_LE(largest, 0.1 * patch.s.dx * (1 + 1e-12));  // the cap
 }
 
 }  // namespace
@@ -107,6 +107,23 @@ TEST(ParticleShifting, LatticeStaysAndSurfaceIsLeft2D) { latticeStaysAndSurfaceI
 TEST(ParticleShifting, LatticeStaysAndSurfaceIsLeft3D) { latticeStaysAndSurfaceIsFound<3>(8); }
 TEST(ParticleShifting, RegularisesADisorderedPatch2D) { regularisesADisorderedPatch<2>(16); }
 TEST(ParticleShifting, RegularisesADisorderedPatch3D) { regularisesADisorderedPatch<3>(10); }
+
+TEST(ParticleShifting, NoShiftLongerThanATenthOfDx) {
+    // |u| dt = 2 dx on a disordered patch: A h |u| dt |grad C| would be about dx.
+    Patch<2> patch(12, 0.25, 3);
+    moveAll(patch);
+    const ParticleSet<2> before = patch.P;
+    fickian<2>(patch.s)->apply(patch.P, patch.neighbours, 2 * patch.s.dx);
+    double largest = 0;
+    long capped = 0;
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        const double moved = (patch.P.x[a] - before.x[a]).norm();
+        largest = std::max(largest, moved);
+        capped += moved > 0.1 * patch.s.dx * (1 - 1e-12);
+    }
+    EXPECT_NEAR(largest, 0.1 * patch.s.dx, 1e-12 * patch.s.dx);
+    EXPECT_GT(capped, 10);
+}
 
 TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
     // A fluid block whose bottom row sits 0.6 dx above the top row of a wall
