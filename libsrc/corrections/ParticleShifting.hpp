@@ -13,11 +13,14 @@
 // is the surface's, not disorder's; below the surface the shift ramps up
 // with div r (DualSPHysics' factor), so the rows under it are not pushed
 // into it. Boundary particles are never moved; they count in C, so fluid
-// next to a wall is pushed off it, never through it. Velocity and density
-// are not corrected (first order in delta r, as DualSPHysics).
+// next to a wall is pushed off it, never through it. correctFields (default
+// yes; Lind et al.) moves the density and velocity with the particle by
+// their Taylor expansion, rho_a += delta r_a . grad rho_a, u_a += (grad u_a)
+// delta r_a, with grad phi_a = sum_(b fluid) V_b (phi_b - phi_a) grad_a W_ab;
+// no keeps them (DualSPHysics).
 //
 //   system/msphSchemes:
-//     particleShifting { type fickian; coefficient 2; freeSurface 1.5; }
+//     particleShifting { type fickian; coefficient 2; freeSurface 1.5; correctFields yes; }
 #pragma once
 
 #include "particles/SphModels.hpp"
@@ -39,6 +42,10 @@ public:
         h_.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
+        if (c_.correctFields) {
+            rho_ = P.rho;
+            u_ = P.u;
+        }
         const KernelAt<Kernel, dim> k0(s_.h);
         const double maxShift = 0.1 * s_.dx;
         long surface = 0;
@@ -46,8 +53,11 @@ public:
         for (std::size_t a = 0; a < n; ++a) {
             shift_[a].setZero();
             if (P.type[a] != fluid) continue;
-            Vector<dim> gradC = Vector<dim>::Zero();
+            Vector<dim> gradC = Vector<dim>::Zero(), gradRho = Vector<dim>::Zero();
+            Eigen::Matrix<double, dim, dim> gradU = Eigen::Matrix<double, dim, dim>::Zero();  // d u_i / d x_j
             double divr = 0;
+            const double rho_a = P.rho[a];
+            const Vector<dim> u_a = P.u[a];
             neighbours.forEach(a, [&](std::size_t b) {
                 const Vector<dim> x_ab = P.x[a] - P.x[b];
                 const KernelAt<Kernel, dim> k = s_.variableH ? KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b])) : k0;
@@ -57,26 +67,39 @@ public:
                 const double VdW = P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r;  // V_b grad_a W_ab = VdW x_ab
                 gradC += VdW * x_ab;
                 divr -= VdW * r2;
+                if (c_.correctFields && P.type[b] == fluid) {
+                    gradRho += (VdW * (P.rho[b] - rho_a)) * x_ab;
+                    gradU.noalias() += (VdW * (P.u[b] - u_a)) * x_ab.transpose();
+                }
             });
             if (divr < c_.freeSurface) {
                 ++surface;
                 continue;
             }
             const double f = std::min(1.0, (divr - c_.freeSurface) / (dim - c_.freeSurface));
-            shift_[a] = (-c_.coefficient * h_[a] * P.u[a].norm() * dt * f) * gradC;
-            const double length = shift_[a].norm();
-            if (length > maxShift) shift_[a] *= maxShift / length;
+            Vector<dim> shift = (-c_.coefficient * h_[a] * u_a.norm() * dt * f) * gradC;
+            const double length = shift.norm();
+            if (length > maxShift) shift *= maxShift / length;
+            shift_[a] = shift;
+            if (c_.correctFields) {
+                rho_[a] += gradRho.dot(shift);
+                u_[a] += gradU * shift;
+            }
         }
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) P.x[a] += shift_[a];
+        if (c_.correctFields) {
+            P.rho.swap(rho_);
+            P.u.swap(u_);
+        }
         return surface;
     }
 
 private:
     SphSettings<dim> s_;
     typename ParticleShifting<dim>::Coeffs c_;
-    std::vector<Vector<dim>> shift_;
-    std::vector<double> h_;
+    std::vector<Vector<dim>> shift_, u_;
+    std::vector<double> h_, rho_;
 };
 
 }  // namespace msph

@@ -2,7 +2,7 @@
 // registers the models). Not in the paper: an option, off by default.
 //
 //   system/msphSchemes:
-//     particleShifting { type none | fickian; coefficient 2; freeSurface 1.5; }
+//     particleShifting { type none | fickian; coefficient 2; freeSurface 1.5; correctFields yes; }
 #pragma once
 
 #include "core/Dictionary.hpp"
@@ -28,6 +28,7 @@ public:
     struct Coeffs {
         double coefficient;  // A in delta r = -A h |u| dt grad C
         double freeSurface;  // div r below which a particle is at a free surface
+        bool correctFields;  // rho and u moved with the particle by their Taylor expansion (Lind et al. 2012)
     };
     using Factory = std::function<std::unique_ptr<ParticleShifting>(const SphSettings<dim>&, const Coeffs&)>;
     //- Keyed by kernel.

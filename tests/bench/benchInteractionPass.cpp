@@ -10,7 +10,9 @@
 //               neighbours (every pair evaluated twice), against which the
 //               default (each pair once) was chosen.
 //   neighbours: one sorted build of the neighbour list (cells, reorder, list).
+//   shifting:   one particle-shifting pass (after every step where it is on).
 // Real time, median of 5 repetitions.
+#include "core/Libraries.hpp"
 #include "particles/ParticleGenerators.hpp"
 #include "interaction/InteractionPass.hpp"
 #include "particles/SphModels.hpp"
@@ -114,6 +116,27 @@ void neighbours(benchmark::State& state) {
     state.counters["particles"] = static_cast<double>(block.P.size());
 }
 
+//- One particle-shifting pass (particleShifting { type fickian; }), the positions restored between passes.
+template <int dim>
+void shifting(benchmark::State& state) {
+    Block<dim> block(static_cast<int>(state.range(0)));
+    std::string error;
+    if (!loadLibrary("msphCorrections", error)) {
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    const auto shift = ParticleShifting<dim>::New(block.s, Dictionary::parse("particleShifting { type fickian; }", "bench"));
+    const auto x = block.P.x;
+    for (auto _ : state) {
+        shift->apply(block.P, block.neighbours, 1e-4);
+        state.PauseTiming();
+        block.P.x = x;
+        state.ResumeTiming();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(block.P.size()));
+    state.counters["particles"] = static_cast<double>(block.P.size());
+}
+
 }  // namespace
 
 void pass2D(benchmark::State& state, const char* model, const char* correction) { pass<2>(state, model, correction); }
@@ -138,4 +161,6 @@ MSPH_BENCH(gather3D, SPH, "artificial", "none")->Arg(46);
 MSPH_BENCH(gather3D, mSPH_T_K, "laminarSPS", "completeness")->Arg(46);
 BENCHMARK_TEMPLATE(neighbours, 2)->Arg(100)->Arg(316)->Arg(1000)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(neighbours, 3)->Arg(22)->Arg(46)->Arg(100)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(shifting, 2)->Arg(316)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(shifting, 3)->Arg(46)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -125,6 +125,41 @@ TEST(ParticleShifting, NoShiftLongerThanATenthOfDx) {
     EXPECT_GT(capped, 10);
 }
 
+TEST(ParticleShifting, DensityAndVelocityFollowTheShift) {
+    // Linear rho and u on a disordered patch: with correctFields (the default) a shifted
+    // particle takes the fields at its new place, to the plain gradient's error;
+    // without, it keeps its old values (an error of delta r . grad).
+    for (const bool correct : {true, false}) {
+        Patch<2> patch(16, 0.25, 5);
+        const Vector<2> gRho(300, -200);
+        Eigen::Matrix2d B;
+        B << 1, 2, -3, 0.5;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            patch.P.rho[a] = 1000 + gRho.dot(patch.P.x[a]);
+            patch.P.m[a] = patch.P.rho[a] * patch.s.dx * patch.s.dx;
+            patch.P.u[a] = B * patch.P.x[a] + Vector<2>(1, 0);
+        }
+        const ParticleSet<2> before = patch.P;
+        fickian<2>(patch.s, correct ? "" : "correctFields no;")->apply(patch.P, patch.neighbours, 0.2 * patch.s.dx);
+        double errRho = 0, errU = 0, moved = 0;
+        for (std::size_t a = 0; a < patch.P.size(); ++a) {
+            if (!patch.deepInside(a, 16, 3)) continue;
+            errRho += std::abs(patch.P.rho[a] - (1000 + gRho.dot(patch.P.x[a])));
+            errU += (patch.P.u[a] - (B * patch.P.x[a] + Vector<2>(1, 0))).norm();
+            moved += (patch.P.x[a] - before.x[a]).norm();
+        }
+        const double scaleRho = moved * gRho.norm(), scaleU = moved * B.norm();  // the error without correction, at most
+        std::printf("correctFields %s: mean |rho error| %.3g, |u error| %.3g of |delta r| |grad|\n", correct ? "yes" : "no",
+                    errRho / scaleRho, errU / scaleU);
+        if (correct) {
+            EXPECT_LT(errRho, 0.2 * scaleRho);
+            EXPECT_LT(errU, 0.2 * scaleU);
+        } else {
+            EXPECT_GT(errRho, 0.4 * scaleRho);
+        }
+    }
+}
+
 TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
     // A fluid block whose bottom row sits 0.6 dx above the top row of a wall
     // (three boundary layers): that row is crowded from below and moves up.
