@@ -17,10 +17,12 @@
 // yes; Lind et al.) moves the density and velocity with the particle by
 // their Taylor expansion, rho_a += delta r_a . grad rho_a, u_a += (grad u_a)
 // delta r_a, with grad phi_a = sum_(b fluid) V_b (phi_b - phi_a) grad_a W_ab;
-// no keeps them (DualSPHysics).
+// no keeps them (DualSPHysics). nearWalls (default yes) shifts fluid within
+// a boundary particle's support too; no leaves it where it is (DualSPHysics'
+// "ignore bound"): a thin sheet on a floor is then not lifted off it.
 //
 //   system/msphSchemes:
-//     particleShifting { type fickian; coefficient 2; freeSurface 1.5; correctFields yes; }
+//     particleShifting { type fickian; coefficient 2; freeSurface 1.5; correctFields yes; nearWalls yes; }
 #pragma once
 
 #include "particles/SphModels.hpp"
@@ -56,6 +58,7 @@ public:
             Vector<dim> gradC = Vector<dim>::Zero(), gradRho = Vector<dim>::Zero();
             Eigen::Matrix<double, dim, dim> gradU = Eigen::Matrix<double, dim, dim>::Zero();  // d u_i / d x_j
             double divr = 0;
+            bool nearWall = false;
             const double rho_a = P.rho[a];
             const Vector<dim> u_a = P.u[a];
             neighbours.forEach(a, [&](std::size_t b) {
@@ -64,6 +67,7 @@ public:
                 const double r2 = x_ab.squaredNorm();
                 if (r2 >= k.support2 || r2 == 0) return;
                 const double r = std::sqrt(r2);
+                nearWall = nearWall || P.type[b] != fluid;
                 const double VdW = P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r;  // V_b grad_a W_ab = VdW x_ab
                 gradC += VdW * x_ab;
                 divr -= VdW * r2;
@@ -76,6 +80,7 @@ public:
                 ++surface;
                 continue;
             }
+            if (nearWall && !c_.nearWalls) continue;
             const double f = std::min(1.0, (divr - c_.freeSurface) / (dim - c_.freeSurface));
             Vector<dim> shift = (-c_.coefficient * h_[a] * u_a.norm() * dt * f) * gradC;
             const double length = shift.norm();

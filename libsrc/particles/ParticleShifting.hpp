@@ -2,7 +2,7 @@
 // registers the models). Not in the paper: an option, off by default.
 //
 //   system/msphSchemes:
-//     particleShifting { type none | fickian; coefficient 2; freeSurface 1.5; correctFields yes; }
+//     particleShifting { type none | fickian; coefficient 2; freeSurface 1.5; correctFields yes; nearWalls yes; }
 #pragma once
 
 #include "core/Dictionary.hpp"
@@ -29,6 +29,7 @@ public:
         double coefficient;  // A in delta r = -A h |u| dt grad C
         double freeSurface;  // div r below which a particle is at a free surface
         bool correctFields;  // rho and u moved with the particle by their Taylor expansion (Lind et al. 2012)
+        bool nearWalls;      // shift fluid within a boundary particle's support too (else it stays)
     };
     using Factory = std::function<std::unique_ptr<ParticleShifting>(const SphSettings<dim>&, const Coeffs&)>;
     //- Keyed by kernel.

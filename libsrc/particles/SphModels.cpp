@@ -50,13 +50,14 @@ std::unique_ptr<ParticleShifting<dim>> ParticleShifting<dim>::New(const SphSetti
                                                                   const Dictionary& schemes) {
     if (!schemes.found("particleShifting")) return nullptr;
     const Dictionary& d = schemes.subDict("particleShifting");
-    d.checkKeys({"type", "coefficient", "freeSurface", "correctFields"});
+    d.checkKeys({"type", "coefficient", "freeSurface", "correctFields", "nearWalls"});
     const std::string type = d.get<std::string>("type");
     if (type == "none") return nullptr;
     if (type != "fickian")
         d.fatal(d.entry("type"), "unknown particle-shifting model '" + type + "'\nValid particle-shifting models are: none fickian");
     const Coeffs c{d.getPositiveOrDefault("coefficient", 2.0),
-                   d.getPositiveOrDefault("freeSurface", dim == 2 ? 1.5 : 2.75), d.getOrDefault<bool>("correctFields", true)};
+                   d.getPositiveOrDefault("freeSurface", dim == 2 ? 1.5 : 2.75), d.getOrDefault<bool>("correctFields", true),
+                   d.getOrDefault<bool>("nearWalls", true)};
     if (c.freeSurface >= dim)
         d.fatal(d.entry("freeSurface"), "must be below " + std::to_string(dim) +
                                             " (div r inside the fluid), found " + d.entry("freeSurface").valueText());

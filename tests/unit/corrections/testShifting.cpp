@@ -160,9 +160,8 @@ TEST(ParticleShifting, DensityAndVelocityFollowTheShift) {
     }
 }
 
-TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
-    // A fluid block whose bottom row sits 0.6 dx above the top row of a wall
-    // (three boundary layers): that row is crowded from below and moves up.
+//- A fluid block whose bottom row sits 0.6 dx above the top row of a wall (three boundary layers).
+Patch<2> fluidOnAWall() {
     Patch<2> patch(12, 0.0);
     const double dx = patch.s.dx;
     for (auto& x : patch.P.x) x[1] += 0.6 * dx - 0.5 * dx;  // fillBox starts half a spacing in
@@ -173,6 +172,13 @@ TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
     for (std::size_t a = 0; a < patch.P.size(); ++a)
         if (patch.P.type[a] == boundary) patch.P.u[a].setZero();
     patch.neighbours.build(patch.P, 2 * patch.s.h);
+    return patch;
+}
+
+TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
+    // The bottom row is crowded from below and moves up.
+    Patch<2> patch = fluidOnAWall();
+    const double dx = patch.s.dx;
     const ParticleSet<2> before = patch.P;
     fickian<2>(patch.s)->apply(patch.P, patch.neighbours, 0.1 * dx);
     long bottom = 0;
@@ -187,6 +193,30 @@ TEST(ParticleShifting, PushesFluidOffAWallNeverThrough) {
         EXPECT_GT(patch.P.x[a][1], before.x[a][1]) << "a fluid particle next to the wall moved towards it";
     }
     EXPECT_GT(bottom, 5);
+}
+
+TEST(ParticleShifting, NearWallsNoLeavesFluidNextToAWall) {
+    // nearWalls no (DualSPHysics' "ignore bound"): fluid within a boundary particle's support stays.
+    Patch<2> patch = fluidOnAWall();
+    const double dx = patch.s.dx;
+    for (std::size_t a = 0; a < patch.P.size(); ++a)  // some disorder higher up, to be shifted
+        if (patch.P.type[a] == fluid && patch.P.x[a][1] > 4 * dx) patch.P.x[a][0] += 0.2 * dx * std::sin(11.0 * a);
+    patch.neighbours.build(patch.P, 2 * patch.s.h);
+    const ParticleSet<2> before = patch.P;
+    fickian<2>(patch.s, "nearWalls no;")->apply(patch.P, patch.neighbours, 0.1 * dx);
+    long near = 0, movedAbove = 0;
+    for (std::size_t a = 0; a < patch.P.size(); ++a) {
+        if (patch.P.type[a] != fluid) continue;
+        const double moved = (patch.P.x[a] - before.x[a]).norm();
+        if (before.x[a][1] < 2 * patch.s.h) {  // a wall row within the support
+            ++near;
+            EXPECT_EQ(moved, 0.0) << "fluid next to the wall moved";
+        } else if (before.x[a][1] > 5 * dx && before.x[a][1] < 9 * dx) {
+            movedAbove += moved > 0;
+        }
+    }
+    EXPECT_GT(near, 20);
+    EXPECT_GT(movedAbove, 10);
 }
 
 TEST(ParticleShifting, BadEntriesNameFileLineAndKey) {
