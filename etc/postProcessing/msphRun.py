@@ -92,6 +92,13 @@ def fluid_past_walls(case, time, lower, upper, dx):
 RESULT_COLUMNS = ["method", "dx", "steps", "particles", "wall_s", "error"]
 
 
+def append_schemes(case, text, origin):
+    """Appends entries to the case's system/msphSchemes (the last entry of a keyword wins), marked with their origin."""
+    if text:
+        with open(os.path.join(case, "system", "msphSchemes"), "a") as f:
+            f.write(f"\n// {origin}\n{text}\n")
+
+
 def write_results(path, error_name, rows):
     """rows: (method, dx, steps, particles, wall time [s], error); the error's name goes in a comment line."""
     with open(path, "w") as f:
