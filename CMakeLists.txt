@@ -15,10 +15,16 @@ if(MSPH_NATIVE)
 endif()
 add_compile_options(-Wall -Wextra)
 # ./Allwmake -sanitize: AddressSanitizer and UndefinedBehaviorSanitizer, any
-# undefined behaviour fatal, so a test that meets one fails.
+# undefined behaviour fatal, so a test that meets one fails. -O1 with line
+# tables (-g1) and without ASan's use-after-scope poisoning of every stack
+# temporary: that poisoning, on the Eigen temporaries of the pair loops, made
+# the sanitized unit tests 3x slower and their build 1.6x (README, Quick start);
+# -O1 builds 1.6x faster than -O2 and runs 10% slower.
 option(MSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(MSPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -fno-sanitize-address-use-after-scope)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
