@@ -60,14 +60,18 @@ public:
 
     void compute(const PassInput<dim>& in, PassOutput<dim>& out) override {
         const std::size_t n = in.particles.size();
-        h_.resize(n);
-        invh_.resize(n);
+        const bool varH = s_.variableH;
+        h_.resize(varH ? n : 0);  // with constant h, h and 1/h are the settings' (hOf, invhOf)
+        invh_.resize(varH ? n : 0);
+        invh0_ = 1 / s_.h;
         pByRho2_.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
             const double rho_a = in.particles.rho[a];
-            h_[a] = s_.smoothingLength(rho_a);
-            invh_[a] = 1 / h_[a];
+            if (varH) {
+                h_[a] = s_.smoothingLength(rho_a);
+                invh_[a] = 1 / h_[a];
+            }
             pByRho2_[a] = in.p[a] / (rho_a * rho_a);
         }
         if constexpr (Corrected) {
@@ -84,7 +88,7 @@ public:
 
     bool usesMomentMatrices() const override { return Corrected; }
     std::size_t bytesPerParticle() const override {
-        return 4 * sizeof(double) +  // h, 1/h, p/rho^2, sigma
+        return (s_.variableH ? 4 : 2) * sizeof(double) +  // (h, 1/h,) p/rho^2, sigma
                (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : sizeof(Vector<dim>)) +
                (Viscosity::needsStress ? sizeof(Tensor<dim>) : 0);
     }
@@ -97,6 +101,10 @@ private:
         if constexpr (VarH) return KernelAt<Kernel, dim>(0.5 * (h_[a] + h_[b]));
         else return k0;
     }
+
+    //- h_a and 1/h_a: per particle with variable h, the settings' otherwise.
+    double hOf(std::size_t a) const { return s_.variableH ? h_[a] : s_.h; }
+    double invhOf(std::size_t a) const { return s_.variableH ? invh_[a] : invh0_; }
 
     //- eta^2 of the pair's smoothing length: 0.01 h_ab^2 (the settings' value with constant h).
     template <bool VarH>
@@ -309,7 +317,7 @@ private:
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
         for (std::size_t a = 0; a < n; ++a) {
             const bool fluidA = P.type[a] == fluid;
-            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, h_[a] / (in.c[a] + sigma_[a]));
+            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, hOf(a) / (in.c[a] + sigma_[a]));
             if (fluidA) {
                 out.dudt[a] += s_.g;
                 if constexpr (Corrected) out.U[a] = Uc_[a];
@@ -341,7 +349,7 @@ private:
                 continue;
             }
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
-            const double rho_a = P.rho[a], invh_a = invh_[a];
+            const double rho_a = P.rho[a], invh_a = invhOf(a);
             SymmetricMoments<dim> A;
             Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
@@ -397,7 +405,7 @@ private:
     Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Plain& plain) const {
         if constexpr (Corrected) {
             if (corrected_[a]) {
-                const double invh = invh_[a];
+                const double invh = invhOf(a);
                 return (W * invh) * C_[a].timesTail(momentVector<dim>(x_ab, invh));
             }
         }
@@ -490,7 +498,7 @@ private:
             });
 
             out.drhodt[a] = drho;
-            dtCFL = std::min(dtCFL, h_[a] / (c_a + sigma));
+            dtCFL = std::min(dtCFL, hOf(a) / (c_a + sigma));
             if (fluidA) {
                 acc += s_.g;
                 out.dudt[a] = acc;
@@ -514,7 +522,8 @@ private:
 
     SphSettings<dim> s_;
     Viscosity viscosity_;
-    std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a, p_a / rho_a^2
+    std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a (variable h only), p_a / rho_a^2
+    double invh0_ = 0;                        // 1/h of the settings
     std::vector<SymmetricMoments<dim>> C_;
     std::vector<std::uint8_t> corrected_;
     std::vector<Vector<dim>> Uc_;
