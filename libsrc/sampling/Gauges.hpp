@@ -7,12 +7,20 @@
 // particle plus dx/2), so a still surface reads its depth; a line with no
 // fluid reads 0 (and the log says so once). The point is found by stepping
 // down from above the highest fluid particle in steps of h/4, then bisecting.
+// method integral (OpenFOAM's interfaceHeight, a wire gauge) instead:
+//   height = integral of alpha along the line, from R = 2h below its foot upwards
+// the fluid's depth on the line, each sheet or drop above it counted by its
+// thickness rather than its height; from R below the foot so that the
+// kernel's spill of the fluid into the floor is counted, which makes it the
+// depth above the foot for a foot on the floor (fluid below a foot within R
+// would be counted too). Trapezoidal rule in steps of h/8.
 //
 //   system/probesDict:
 //     levels
 //     {
 //         type            gauges;
 //         gaugeLocations  ((0.3 0) (0.865 0));   // the foot of each line
+//         method          highest;               // highest (default) | integral
 //         writeInterval   1e-3;                  // [s]; 0 (default): every step
 //     }
 // writes postProcessing/<name>/<startTime>/height [m], one column per gauge.
@@ -28,10 +36,14 @@ public:
     Gauges(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
 
+    enum class Method { highest, integral };
+
     //- The height at one gauge location for a state (also used by tests).
-    static double height(const SolverView<dim>& view, const PointSampler<dim>& sampler, const Vector<dim>& foot);
+    static double height(const SolverView<dim>& view, const PointSampler<dim>& sampler, const Vector<dim>& foot,
+                         Method method = Method::highest);
 
 private:
+    Method method_ = Method::highest;
     std::string name_;
     PointSampler<dim> sampler_;
     SampleInterval interval_;

@@ -60,6 +60,11 @@ expectError "unknown function object" "system/probesDict:13: type: unknown funct
     "Valid function objects are: energy gauges hydrostaticDeviation probes surgeFront" msphFoam
 
 fresh
+echo "levels { type gauges; gaugeLocations ((0.1 0)); method wire; }" >> system/probesDict
+expectError "unknown gauge method" "system/probesDict:13: method: unknown gauge method 'wire'" \
+    "Valid methods are: highest integral" msphFoam
+
+fresh
 echo "walls { tank { layout zigzag; } }" >> system/blockParticlesDict  # merges into the shared walls
 expectError "unknown wall layout" "system/blockParticlesDict:13: layout: unknown layout 'zigzag'" \
     "Valid layouts are: lattice staggered" blockParticles

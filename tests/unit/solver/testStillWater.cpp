@@ -5,7 +5,7 @@
 // highest fluid particle plus dx/2). Standard WCSPH as in the dam break.
 // Over the same window, a probe on the floor reads rho0 g d at the depth of
 // its sampling point (h above the floor) within 2%, a probe at mid-depth
-// within 2%, and a gauge reads the still-water depth within dx/2; with adami
+// within 2%, and a gauge (highest wet point, and integral) reads the still-water depth within dx/2; with adami
 // walls, their pressure brought to the floor face (pWall) reads rho0 g d
 // within 2%.
 #include "../core/TestFiles.hpp"
@@ -46,7 +46,8 @@ void writeStillWaterCase(const test::TempDir& dir, double endTime, const std::st
     dir.write("constant/turbulenceProperties", std::string(header) + turbulence);
     dir.write("system/probesDict", std::string(header) +
                                        "pressure { type probes; fields (p pWall); probeLocations ((0.1 0) (0.1 0.2)); }\n"
-                                       "level { type gauges; gaugeLocations ((0.1 0)); }\n");
+                                       "level { type gauges; gaugeLocations ((0.1 0)); }\n"
+                                       "wire { type gauges; method integral; gaugeLocations ((0.1 0)); }\n");
 }
 
 // Mean of each column of a probe file over rows with time >= from.
@@ -129,6 +130,11 @@ void stillWater(const std::string& boundaryType, int layers) {
     EXPECT_NEAR(probe[0] / (rho0 * g * (surface - h)), 1.0, 0.02);
     EXPECT_NEAR(probe[1] / (rho0 * g * (surface - 0.2)), 1.0, 0.02);
     EXPECT_NEAR(level[0], surface, 0.5 * dx);
+    // The integral gauge: the fluid's volume per unit length of the line, the depth for a foot on the floor.
+    const auto wire = meanColumns(dir.path("postProcessing/wire/0/height"), endTime - window);
+    ASSERT_EQ(wire.size(), 1u);
+    std::printf("still water: integral gauge %.5f m, surface %.5f m\n", wire[0], surface);
+    EXPECT_NEAR(wire[0], surface, 0.5 * dx);
     // The wall model's pressure brought to the floor face: rho0 g d there.
     const auto wall = meanColumns(dir.path("postProcessing/pressure/0/pWall"), endTime - window);
     std::printf("still water (%s): pWall on the floor %.1f Pa vs rho0 g d %.1f Pa (ratio %.4f)\n", boundaryType.c_str(),
