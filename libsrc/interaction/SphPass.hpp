@@ -102,9 +102,17 @@ private:
         else return k0;
     }
 
-    //- h_a and 1/h_a: per particle with variable h, the settings' otherwise.
-    double hOf(std::size_t a) const { return s_.variableH ? h_[a] : s_.h; }
-    double invhOf(std::size_t a) const { return s_.variableH ? invh_[a] : invh0_; }
+    //- h_a and 1/h_a: per particle with variable h, the settings' otherwise (decided at compile time).
+    template <bool VarH>
+    double hOf(std::size_t a) const {
+        if constexpr (VarH) return h_[a];
+        else return s_.h;
+    }
+    template <bool VarH>
+    double invhOf(std::size_t a) const {
+        if constexpr (VarH) return invh_[a];
+        else return invh0_;
+    }
 
     //- eta^2 of the pair's smoothing length: 0.01 h_ab^2 (the settings' value with constant h).
     template <bool VarH>
@@ -223,7 +231,7 @@ private:
                 // and the SPS stress remain
                 if (fluidA && corrected_[a]) {
                     const auto k = kernelFor<VarH>(a, a, k0);
-                    const Vector<dim> G_aa = gradient(a, Vector<dim>::Zero(), k.W(0), [] { return Vector<dim>::Zero(); });
+                    const Vector<dim> G_aa = gradient<VarH>(a, Vector<dim>::Zero(), k.W(0), [] { return Vector<dim>::Zero(); });
                     if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
                     acc += viscosity_.acceleration(PairTerms<dim>{m_a, c_a, c_a, 1 / (2 * rho_a),
                                                                   1 / eta2For<VarH>(k), k.h,
@@ -255,8 +263,8 @@ private:
                 const bool viscous = !freeSlip || (fluidA && fluidB);  // free-slip walls exert no viscous force
                 if constexpr (Corrected) {
                     const double W = k.W(q);
-                    const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, [&] { return plain; }) : plain;
-                    const Vector<dim> G_ba = fluidB ? gradient(b, -x_ab, W, [&] { return Vector<dim>(-plain); })
+                    const Vector<dim> G_ab = fluidA ? gradient<VarH>(a, x_ab, W, [&] { return plain; }) : plain;
+                    const Vector<dim> G_ba = fluidB ? gradient<VarH>(b, -x_ab, W, [&] { return Vector<dim>(-plain); })
                                                     : Vector<dim>(-plain);
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
                     if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
@@ -317,7 +325,7 @@ private:
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
         for (std::size_t a = 0; a < n; ++a) {
             const bool fluidA = P.type[a] == fluid;
-            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, hOf(a) / (in.c[a] + sigma_[a]));
+            if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, hOf<VarH>(a) / (in.c[a] + sigma_[a]));
             if (fluidA) {
                 out.dudt[a] += s_.g;
                 if constexpr (Corrected) out.U[a] = Uc_[a];
@@ -349,7 +357,7 @@ private:
                 continue;
             }
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
-            const double rho_a = P.rho[a], invh_a = invhOf(a);
+            const double rho_a = P.rho[a], invh_a = invhOf<VarH>(a);
             SymmetricMoments<dim> A;
             Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
@@ -401,11 +409,11 @@ private:
     }
 
     //- G_ab for particle a: corrected, or plain() where a has no correction.
-    template <class Plain>
+    template <bool VarH, class Plain>
     Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Plain& plain) const {
         if constexpr (Corrected) {
             if (corrected_[a]) {
-                const double invh = invhOf(a);
+                const double invh = invhOf<VarH>(a);
                 return (W * invh) * C_[a].timesTail(momentVector<dim>(x_ab, invh));
             }
         }
@@ -458,7 +466,7 @@ private:
                 auto plain = [&]() -> Vector<dim> {
                     return r2 > 0 ? Vector<dim>(x_ab * (k.dWdr(q) / r)) : Vector<dim>::Zero();
                 };
-                const Vector<dim> G_ab = fluidA ? gradient(a, x_ab, W, plain) : plain();
+                const Vector<dim> G_ab = fluidA ? gradient<VarH>(a, x_ab, W, plain) : plain();
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b];
                 const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
@@ -472,7 +480,7 @@ private:
 
                 if (conservative) {
                     auto minusPlain = [&]() -> Vector<dim> { return -plain(); };
-                    const Vector<dim> G_ba = P.type[b] == fluid ? gradient(b, -x_ab, W, minusPlain) : minusPlain();
+                    const Vector<dim> G_ba = P.type[b] == fluid ? gradient<VarH>(b, -x_ab, W, minusPlain) : minusPlain();
                     const double VV = V_a * m_b / rho_b / P.m[a], p_b = in.p[b];
                     if (blended) acc -= (0.5 * VV) * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain());
                     else acc -= VV * (p_a * G_ab - p_b * G_ba);
@@ -498,7 +506,7 @@ private:
             });
 
             out.drhodt[a] = drho;
-            dtCFL = std::min(dtCFL, hOf(a) / (c_a + sigma));
+            dtCFL = std::min(dtCFL, hOf<VarH>(a) / (c_a + sigma));
             if (fluidA) {
                 acc += s_.g;
                 out.dudt[a] = acc;

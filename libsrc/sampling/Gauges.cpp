@@ -40,7 +40,7 @@ double Gauges<dim>::height(const SolverView<dim>& v, const PointSampler<dim>& sa
         if ((d - s * up).squaredNorm() < reach2) top = std::max(top, s);
     }
     const double R = v.settings.support * sampler.h();
-    if (top < -R) return 0;
+    if (top < (method == Method::integral ? -R : 0)) return 0;  // no fluid that the line sees
     top += R;
     if (method == Method::integral) {  // trapezoidal rule from R below the foot, alpha = 0 at both ends
         const double ds = 0.125 * sampler.h();
@@ -48,7 +48,6 @@ double Gauges<dim>::height(const SolverView<dim>& v, const PointSampler<dim>& sa
         for (double s = -R + ds; s < top; s += ds) sum += sampler.fluidFraction(v, foot + s * up);
         return sum * ds;
     }
-    if (top < R) return 0;
     const double step = 0.25 * sampler.h();
     auto wet = [&](double s) { return sampler.fluidFraction(v, foot + s * up) >= 0.5; };
     for (double s = top; s >= 0; s -= step) {
