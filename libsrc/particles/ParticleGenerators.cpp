@@ -88,6 +88,28 @@ std::vector<Vector<dim>> wallBox(const Vector<dim>& min, const Vector<dim>& max,
     return x;
 }
 
+template <int dim>
+std::vector<Vector<dim>> solidBox(const Vector<dim>& min, const Vector<dim>& max, double dx, int layers,
+                                  const std::array<bool, 2 * dim>& open) {
+    std::vector<Vector<dim>> x;
+    const double thickness = (layers - 1e-9) * dx;
+    // the lattice centred in the box: its outer rows equally far from both faces of an axis
+    Vector<dim> lo = min, hi = max;
+    for (int d = 0; d < dim; ++d) {
+        const double spare = (max[d] - min[d]) - cellsAlong(max[d] - min[d], dx) * dx;
+        lo[d] += 0.5 * spare;
+        hi[d] -= 0.5 * spare;
+    }
+    for (const auto& p : fillBox<dim>(lo, hi, dx)) {
+        bool inLayers = false;
+        for (int k = 0; k < dim; ++k)
+            inLayers = inLayers || (!open[2 * k] && p[k] - min[k] < thickness) ||
+                       (!open[2 * k + 1] && max[k] - p[k] < thickness);
+        if (inLayers) x.push_back(p);
+    }
+    return x;
+}
+
 int faceIndex(const std::string& name, int dim) {
     static const char* names[6] = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
     for (int i = 0; i < 2 * dim; ++i)
@@ -97,6 +119,8 @@ int faceIndex(const std::string& name, int dim) {
 
 template std::vector<Vector<2>> fillBox<2>(const Vector<2>&, const Vector<2>&, double);
 template std::vector<Vector<3>> fillBox<3>(const Vector<3>&, const Vector<3>&, double);
+template std::vector<Vector<2>> solidBox<2>(const Vector<2>&, const Vector<2>&, double, int, const std::array<bool, 4>&);
+template std::vector<Vector<3>> solidBox<3>(const Vector<3>&, const Vector<3>&, double, int, const std::array<bool, 6>&);
 template std::vector<Vector<2>> wallBox<2>(const Vector<2>&, const Vector<2>&, double, int, WallLayout,
                                            const std::array<bool, 4>&);
 template std::vector<Vector<3>> wallBox<3>(const Vector<3>&, const Vector<3>&, double, int, WallLayout,

@@ -69,6 +69,14 @@ echo "walls { tank { layout zigzag; } }" >> system/blockParticlesDict  # merges 
 expectError "unknown wall layout" "system/blockParticlesDict:13: layout: unknown layout 'zigzag'" \
     "Valid layouts are: lattice staggered" blockParticles
 
+fresh
+echo "walls { step { type box; min (0.2 0); max (0.25 0.05); solid yes; layout staggered; } }" >> system/blockParticlesDict
+expectError "staggered solid box" "system/blockParticlesDict:13: layout: a solid box is filled on the lattice" "" blockParticles
+
+fresh
+echo "walls { step { type box; min (0.2 0); max (0.25 0.05); solid maybe; } }" >> system/blockParticlesDict
+expectError "solid neither yes nor no" "system/blockParticlesDict:13: solid:" "" blockParticles
+
 expectError "missing case directory" "-case: case directory '$scratch/nowhere' does not exist" "" \
     msphFoam -case "$scratch/nowhere"
 

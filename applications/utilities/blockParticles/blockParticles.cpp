@@ -12,7 +12,11 @@
 //   walls                            // the box's inner faces are the wall faces
 //   {
 //       tank { type box; min (0 0); max (0.4572 0.2286); layers 2; layout lattice; open (yMax); }
+//       step { type box; min (0.3 0); max (0.35 0.05); solid yes; layers 3; }   // an obstacle
 //   }
+//   A solid box is a body in the flow: its outer faces are the wall faces,
+//   filled on a lattice `layers` deep inside them, and fluid is cleared from
+//   it and from within dx/2 of it.
 //
 // Fluid starts at hydrostatic density below the top of its block; boundary
 // particles beneath and beside a block (within the wall thickness plus dx of
@@ -23,6 +27,7 @@
 #include "particles/ParticleIO.hpp"
 #include "particles/PhysicalProperties.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 namespace msph {
@@ -63,8 +68,45 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
         return top;
     };
 
+    // The walls first: the fluid blocks are cleared from the solid ones.
+    struct Wall {
+        Vector<dim> min, max;
+        int layers;
+        WallLayout layout;
+        std::array<bool, 2 * dim> open{};
+        bool solid;
+    };
+    std::vector<Wall> walls;
+    const Dictionary& wallDict = dict.subDictOrEmpty("walls");
+    for (const Entry& e : wallDict.entries()) {
+        if (!e.isDict()) wallDict.fatal(e, "expected a wall dictionary '{ type box; min ...; max ...; layers 2; }'");
+        const Dictionary& w = *e.dict;
+        w.checkKeys({"type", "min", "max", "layers", "layout", "open", "solid"});
+        Wall wall;
+        readBox(w, wall.min, wall.max);
+        wall.layers = w.getOrDefault<int>("layers", 2);
+        if (wall.layers < 2) w.fatal(w.entry("layers"), "dynamic boundaries need at least 2 layers, found " +
+                                                            std::to_string(wall.layers));
+        wall.solid = w.getOrDefault<bool>("solid", false);
+        const std::string layoutName = w.getOrDefault<std::string>("layout", "lattice");
+        if (layoutName != "lattice" && layoutName != "staggered")
+            w.fatal(w.entry("layout"), "unknown layout '" + layoutName + "'\nValid layouts are: lattice staggered");
+        wall.layout = layoutName == "staggered" ? WallLayout::staggered : WallLayout::lattice;
+        if (wall.solid && wall.layout != WallLayout::lattice)
+            w.fatal(w.entry("layout"), "a solid box is filled on the lattice: 'layout staggered' is for a tank's walls");
+        for (const std::string& face : w.getWordListOrDefault("open")) {
+            const int i = faceIndex(face, dim);
+            if (i < 0)
+                w.fatal(w.entry("open"), "unknown face '" + face + "'\nValid faces are: xMin xMax yMin yMax" +
+                                             std::string(dim == 3 ? " zMin zMax" : ""));
+            wall.open[i] = true;
+        }
+        walls.push_back(wall);
+    }
+
     ParticleSet<dim> P;
     std::vector<FluidBlock<dim>> blocks;
+    std::size_t cleared = 0;
     const Dictionary& fluidDict = dict.subDict("fluid");
     for (const Entry& e : fluidDict.entries()) {
         if (!e.isDict()) fluidDict.fatal(e, "expected a block dictionary '{ type box; min ...; max ...; }'");
@@ -76,36 +118,24 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
         blocks.push_back(b);
         const double top = b.top;
         for (const auto& x : fillBox<dim>(b.min, b.max, dx)) {
+            const bool inSolid = std::any_of(walls.begin(), walls.end(), [&](const Wall& w) {
+                return w.solid && clearedBySolid<dim>(x, w.min, w.max, dx);
+            });
+            if (inSolid) {
+                ++cleared;
+                continue;
+            }
             const double depth = top - up.dot(x);
             P.add(x, b.U, props.eos.density(rho0 * gMag * depth), mass, fluid);
         }
     }
 
     std::size_t nWall = 0;
-    const Dictionary& wallDict = dict.subDictOrEmpty("walls");
-    for (const Entry& e : wallDict.entries()) {
-        if (!e.isDict()) wallDict.fatal(e, "expected a wall dictionary '{ type box; min ...; max ...; layers 2; }'");
-        const Dictionary& w = *e.dict;
-        w.checkKeys({"type", "min", "max", "layers", "layout", "open"});
-        Vector<dim> min, max;
-        readBox(w, min, max);
-        const int layers = w.getOrDefault<int>("layers", 2);
-        if (layers < 2) w.fatal(w.entry("layers"), "dynamic boundaries need at least 2 layers, found " +
-                                                       std::to_string(layers));
-        const std::string layoutName = w.getOrDefault<std::string>("layout", "lattice");
-        if (layoutName != "lattice" && layoutName != "staggered")
-            w.fatal(w.entry("layout"), "unknown layout '" + layoutName + "'\nValid layouts are: lattice staggered");
-        const WallLayout layout = layoutName == "staggered" ? WallLayout::staggered : WallLayout::lattice;
-        std::array<bool, 2 * dim> open{};
-        for (const std::string& face : w.getWordListOrDefault("open")) {
-            const int i = faceIndex(face, dim);
-            if (i < 0)
-                w.fatal(w.entry("open"), "unknown face '" + face + "'\nValid faces are: xMin xMax yMin yMax" +
-                                             std::string(dim == 3 ? " zMin zMax" : ""));
-            open[i] = true;
-        }
-        const double thickness = layers * dx + dx;
-        for (const auto& x : wallBox<dim>(min, max, dx, layers, layout, open)) {
+    for (const Wall& w : walls) {
+        const double thickness = w.layers * dx + dx;
+        const auto positions = w.solid ? solidBox<dim>(w.min, w.max, dx, w.layers, w.open)
+                                       : wallBox<dim>(w.min, w.max, dx, w.layers, w.layout, w.open);
+        for (const auto& x : positions) {
             double rho = rho0;
             for (const auto& b : blocks) {
                 bool near = true;
@@ -114,7 +144,7 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
                 const double depth = b.top - up.dot(x);
                 if (near && depth > 0) rho = std::max(rho, props.eos.density(rho0 * gMag * depth));
             }
-            P.add(x, Vector<dim>::Zero(), rho, mass * wallMassFactor(layout), boundary);
+            P.add(x, Vector<dim>::Zero(), rho, mass * wallMassFactor(w.layout), boundary);
             ++nWall;
         }
     }
@@ -123,8 +153,9 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
     const std::vector<double> p;
     writeTimeDirectory<dim>(args.caseDir, runTime.startName(), P, p, TimeState{runTime.startTime(), 0, 0},
                             runTime.binary(), runTime.writePrecision());
-    std::cout << "Fluid particles    : " << P.count(fluid) << "\nBoundary particles : " << nWall
-              << "\nWritten to         : " << runTime.startName() << "/particles" << std::endl;
+    std::cout << "Fluid particles    : " << P.count(fluid) << "\nBoundary particles : " << nWall;
+    if (cleared > 0) std::cout << "\nCleared by solids  : " << cleared << " fluid particles";
+    std::cout << "\nWritten to         : " << runTime.startName() << "/particles" << std::endl;
 }
 
 }  // namespace

@@ -63,3 +63,35 @@ TEST(Generators, StaggeredWallsAreTwiceAsDense) {
     for (const auto& p : x) floorFirst = std::min(floorFirst, std::abs(p[1] + 0.05));
     EXPECT_LT(floorFirst, 1e-12) << "first layer dx/2 below the face";
 }
+
+TEST(Generators, SolidBoxIsFilledLayersDeepAndClearsTheFluid) {
+    const double dx = 0.1;
+    // a 3D solid 0.8 x 0.6 x 1.05 (8 x 6 x 10 rows, 0.05 spare along z), 2 layers: the block minus its 4 x 2 x 6 core
+    const Vector<3> lo(0, 0, 0), hi(0.8, 0.6, 1.05);
+    const auto x = solidBox<3>(lo, hi, dx, 2, {});
+    EXPECT_EQ(x.size(), 8u * 6u * 10u - 4u * 2u * 6u);
+    EXPECT_NEAR(minSpacing(x), dx, 1e-9);
+    double zMin = 1e9, zMax = -1e9;
+    for (const auto& p : x) {
+        for (int d = 0; d < 3; ++d) {
+            EXPECT_GT(p[d], lo[d]) << "inside the body";
+            EXPECT_LT(p[d], hi[d]);
+        }
+        zMin = std::min(zMin, p[2]);
+        zMax = std::max(zMax, p[2]);
+    }
+    EXPECT_NEAR(zMin, 0.075, 1e-12) << "centred: the spare 0.05 split between the two faces";
+    EXPECT_NEAR(hi[2] - zMax, 0.075, 1e-12);
+    // a thin body is filled through; an open face (on a floor) has no layers under it
+    EXPECT_EQ(solidBox<2>(Vector<2>(0, 0), Vector<2>(0.3, 0.2), dx, 3, {}).size(), 6u);
+    EXPECT_EQ(solidBox<2>(Vector<2>(0, 0), Vector<2>(1, 1), dx, 2, {false, false, true, false}).size(),
+              100u - 6u * 8u);
+    // fluid is cleared inside the body and within dx/2 of its faces, kept beyond
+    const Vector<2> a(0.3, 0), b(0.5, 0.2);
+    EXPECT_TRUE(clearedBySolid<2>(Vector<2>(0.4, 0.1), a, b, dx));
+    EXPECT_TRUE(clearedBySolid<2>(Vector<2>(0.26, 0.1), a, b, dx));
+    EXPECT_TRUE(clearedBySolid<2>(Vector<2>(0.54, 0.24), a, b, dx));
+    EXPECT_FALSE(clearedBySolid<2>(Vector<2>(0.25, 0.1), a, b, dx)) << "dx/2 off the face, as fluid sits off a tank's";
+    EXPECT_FALSE(clearedBySolid<2>(Vector<2>(0.4, 0.25), a, b, dx));
+    EXPECT_FALSE(clearedBySolid<2>(Vector<2>(0.56, 0.1), a, b, dx));
+}
