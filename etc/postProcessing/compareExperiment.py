@@ -4,7 +4,9 @@
 The simulated series is a column of a function-object file (OpenFOAM layout,
 postProcessing/<name>/<startTime>/<field>, '#' header lines, then
 'time value value ...'), or any two-column file. The experimental file has
-'#' header lines, then 'time value' rows. Both are put on the experiment's
+'#' header lines, then 'time value ...' rows (--expColumn picks the value
+column). A nan sample (a probe with no fluid) is left out, or read as
+--dry's value (a dry pressure sensor reads 0). Both are put on the experiment's
 axes first: t_exp = t_sim * timeScale, v_exp = v_sim / valueScale (e.g.
 timeScale sqrt(g/H), valueScale rho g H for Lobovsky et al.).
 Reported over the window [a, b] of experimental times (default: all):
@@ -17,7 +19,7 @@ Reported over the window [a, b] of experimental times (default: all):
 --peaks: EXP holds only peaks ('#' header lines, then 'index time value' rows, as when a
 paper quotes peak values but no series); each is matched with the simulated maximum
 within its time +- S (--search S, default 0.1) and its value and time errors reported.
-Usage: compareExperiment.py SIM EXP [--column i] [--timeScale s] [--valueScale s] [--window a:b]
+Usage: compareExperiment.py SIM EXP [--column i] [--expColumn j] [--dry v] [--timeScale s] [--valueScale s] [--window a:b]
                             [--lowpass W] [--peaks [--search S]] [--label NAME] [--plot FILE.png]
 Prints one line:  label: M = .. N = .. peak sim .. at .. exp .. at .. (err ..) impulse ... (err ..)
 or with --peaks one line per peak:  label: peak i sim .. at .. exp .. at .. (error +.., time +..)
@@ -111,18 +113,21 @@ def impulse(t, v, window):
     return np.trapz(v[keep], t[keep])
 
 
-def simulated(sim, column, time_scale, value_scale, smooth):
-    """The simulated series on the experiment's axes, its nan samples (a probe with no fluid) left out, low-passed;
-    and the time span the file covers, nan samples included."""
+def simulated(sim, column, time_scale, value_scale, smooth, dry=None):
+    """The simulated series on the experiment's axes, its nan samples (a probe with no fluid) left out, or read
+    as `dry` where given (a dry pressure sensor reads 0), low-passed; and the time span the file covers."""
     ts, vs = series(sim, column)
     ts, vs = ts * time_scale, vs / value_scale
+    if dry is not None:
+        vs = np.where(np.isnan(vs), dry, vs)
     finite = np.isfinite(vs)
     return lowpass(ts[finite], vs[finite], smooth), (ts[0], ts[-1])
 
 
-def compare(sim, exp, column=0, time_scale=1.0, value_scale=1.0, window=None, peak_window=None, smooth=0.0):
-    (ts, vs), _ = simulated(sim, column, time_scale, value_scale, smooth)
-    te, ve = lowpass(*series(exp), smooth)
+def compare(sim, exp, column=0, time_scale=1.0, value_scale=1.0, window=None, peak_window=None, smooth=0.0, exp_column=0,
+            dry=None):
+    (ts, vs), _ = simulated(sim, column, time_scale, value_scale, smooth, dry)
+    te, ve = lowpass(*series(exp, exp_column), smooth)
     w = window or (te[0], te[-1])
     M, N = statistics(ts, vs, te, ve, w)
     pw = peak_window or w
@@ -201,6 +206,8 @@ def main():
     p.add_argument("sim")
     p.add_argument("exp")
     p.add_argument("--column", type=int, default=0)
+    p.add_argument("--expColumn", type=int, default=0, help="the experiment's value column (0: the first after time)")
+    p.add_argument("--dry", type=float, default=None, help="read a nan sample (no fluid at the probe) as this value")
     p.add_argument("--timeScale", type=float, default=1.0)
     p.add_argument("--valueScale", type=float, default=1.0)
     p.add_argument("--window", default=None)
@@ -225,7 +232,7 @@ def main():
     try:
         w = window_arg(a.window) if a.window else None
         pw = window_arg(a.peakWindow) if a.peakWindow else None
-        r = compare(a.sim, a.exp, a.column, a.timeScale, a.valueScale, w, pw, a.lowpass)
+        r = compare(a.sim, a.exp, a.column, a.timeScale, a.valueScale, w, pw, a.lowpass, a.expColumn, a.dry)
     except InputError as e:
         print(f"compareExperiment: error: {e}", file=sys.stderr)
         return 1

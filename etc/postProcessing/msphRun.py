@@ -89,6 +89,16 @@ def fluid_past_walls(case, time, lower, upper, dx):
     return int(np.sum(fluid & out))
 
 
+def fluid_inside_solid(case, time, lower, upper, dx):
+    """Fluid particles at `time` more than dx/2 (the first row of its boundary particles) inside the solid box
+    lower <= x <= upper: fluid that entered an obstacle."""
+    particles = os.path.join(case, time, "particles")
+    x = read_field(os.path.join(particles, "positions"))
+    fluid = read_field(os.path.join(particles, "type")) == 0
+    inside = np.all((x > np.asarray(lower) + dx / 2) & (x < np.asarray(upper) - dx / 2), axis=1)
+    return int(np.sum(fluid & inside))
+
+
 RESULT_COLUMNS = ["method", "dx", "steps", "particles", "wall_s", "error"]
 
 
