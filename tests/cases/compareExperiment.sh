@@ -1,6 +1,7 @@
 #!/bin/bash
 # etc/postProcessing/compareExperiment.py: M, N, peak and impulse of known
-# series, the peaks mode (--peaks) on two known pulses, and a clear message
+# series, the peaks mode (--peaks) on two known pulses, an experiment's
+# second column (--expColumn), a dry probe's nan as 0 (--dry), and a clear message
 # (file, line) for an experimental file with bad columns, never a Python
 # trace.
 . "$(dirname "$0")/caseFunctions.sh"
@@ -25,6 +26,12 @@ with open('short.dat', 'w') as f:
 with open('twoPulses', 'w') as f:                      # pulses of 2 at t = 0.5 and 1 at t = 1.4
     f.write('# Probe 0 (0 0)\n#         Time\n')
     for a in t: f.write(f'{a} {2 * np.exp(-((a - 0.5) / 0.05) ** 2) + np.exp(-((a - 1.4) / 0.05) ** 2)}\n')
+with open('exp2.dat', 'w') as f:                      # two value columns: a step, then the pulse
+    f.write('# t step v\n')
+    for a, b in zip(t, v): f.write(f'{a} {float(a > 1)} {b}\n')
+with open('simDry', 'w') as f:                         # the pulse, nan where it is below 0.01 (a dry probe)
+    f.write('# Probe 0 (0 0)\n#         Time\n')
+    for a, b in zip(t, v): f.write(f'{a} {b if b > 0.01 else float("nan")}\n')
 with open('peaks.dat', 'w') as f:
     f.write('# peaks\n#peak t p\n1 0.52 2.5\n2 1.4 0.8\n')
 with open('peaksTwoColumns.dat', 'w') as f:
@@ -49,6 +56,17 @@ M = float(re.search(r'M = ([0-9.]+)', s).group(1)); N = float(re.search(r'N = ([
 err = float(re.search(r'peak sim .* \(error ([0-9.]+)\)  arrival', s).group(1))
 ierr = float(re.search(r'impulse .* \(error ([0-9.]+)\)$', s).group(1))
 assert abs(M - 1.1) < 1e-3 and abs(N - 0.1) < 1e-3 and abs(err - 0.1) < 1e-3 and abs(ierr - 0.1) < 2e-3, (M, N, err, ierr)
+PY
+# --expColumn picks the experiment's pulse; --dry 0 reads the probe's nan samples as 0 (N from the cut-off alone);
+# without it they are left out and the first wet value is held before the pulse
+dry=$($tool simDry exp2.dat --expColumn 1 --window 0:1.2 --dry 0) || fail "compareExperiment --dry: $dry"
+wet=$($tool simDry exp2.dat --expColumn 1 --window 0:1.2) || fail "compareExperiment --expColumn: $wet"
+echo "$dry"
+$PYTHON - "$dry" "$wet" <<'PY' || fail "wrong --expColumn / --dry: $dry / $wet"
+import re, sys
+M, N = (float(x) for x in re.search(r'M = ([0-9.]+)  N = ([0-9.]+)', sys.argv[1]).groups())
+N_wet = float(re.search(r'N = ([0-9.]+)', sys.argv[2]).group(1))
+assert abs(M - 1) < 1e-3 and N < 0.005 and N_wet > 5 * N, (M, N, N_wet)  # measured 0.0030 and 0.025
 PY
 expectBad() {
     set +e
