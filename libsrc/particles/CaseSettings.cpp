@@ -67,8 +67,13 @@ template <int dim>
 std::pair<Vector<dim>, Vector<dim>> caseDomain(const Dictionary& schemes, const ParticleSet<dim>& P) {
     if (schemes.found("domain")) {
         const Dictionary& d = schemes.subDict("domain");
-        d.checkKeys({"min", "max"});
-        return {d.getVector<dim>("min"), d.getVector<dim>("max")};
+        d.checkKeys({"min", "max", "leaving"});
+        if (d.found("min") || d.found("max")) {
+            const Vector<dim> lo = d.getVector<dim>("min"), hi = d.getVector<dim>("max");
+            for (int k = 0; k < dim; ++k)
+                if (!(hi[k] > lo[k])) d.fatal(d.entry("max"), "must exceed min along every axis");
+            return {lo, hi};
+        }
     }
     Vector<dim> lo = P.size() ? P.x[0] : Vector<dim>::Zero(), hi = lo;
     for (const auto& x : P.x) {
@@ -77,6 +82,15 @@ std::pair<Vector<dim>, Vector<dim>> caseDomain(const Dictionary& schemes, const 
     }
     const Vector<dim> size = hi - lo;
     return {lo - size, hi + size};
+}
+
+bool domainEscapes(const Dictionary& schemes) {
+    if (!schemes.found("domain")) return false;
+    const Dictionary& d = schemes.subDict("domain");
+    const std::string leaving = d.getOrDefault<std::string>("leaving", "fail");
+    if (leaving != "fail" && leaving != "escape")
+        d.fatal(d.entry("leaving"), "unknown choice '" + leaving + "'\nValid choices are: fail escape");
+    return leaving == "escape";
 }
 
 template SphSettings<2> readSphSettings<2>(const std::string&, const Dictionary&);

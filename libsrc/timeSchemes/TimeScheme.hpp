@@ -52,7 +52,8 @@ public:
     //- The state was changed outside the scheme (density filter, restart):
     //  drop what was carried from the last step.
     virtual void stateChanged() {}
-    //- The particles were reordered, new[i] = old[order[i]]: reorder what is carried.
+    //- The particles were reordered, new[i] = old[order[i]] (a shorter order: some were removed,
+    //  domain { leaving escape; }): reorder what is carried.
     virtual void permute(const std::vector<std::size_t>& /*order*/) {}
     //- What the scheme carries to the next step (written with each time
     //  directory); nothing (an empty scheme name) by default.

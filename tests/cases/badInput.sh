@@ -77,6 +77,11 @@ fresh
 echo "walls { step { type box; min (0.2 0); max (0.25 0.05); solid maybe; } }" >> system/blockParticlesDict
 expectError "solid neither yes nor no" "system/blockParticlesDict:13: solid:" "" blockParticles
 
+fresh
+echo "domain { leaving drain; }" >> system/msphSchemes
+expectError "unknown domain leaving choice" "system/msphSchemes:18: leaving: unknown choice 'drain'" \
+    "Valid choices are: fail escape" msphFoam
+
 expectError "missing case directory" "-case: case directory '$scratch/nowhere' does not exist" "" \
     msphFoam -case "$scratch/nowhere"
 

@@ -79,6 +79,7 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     scheme_->restore(readCarriedState<dim>(caseDir, runTime_.startName(), P_.size()));
 
     std::tie(domainMin_, domainMax_) = caseDomain(schemes, P_);
+    escape_ = domainEscapes(schemes);
     readFunctionObjects();
 }
 
@@ -220,6 +221,48 @@ std::string SphSolver<dim>::checkHealth() const {
 }
 
 template <int dim>
+std::size_t SphSolver<dim>::removeEscaped() {
+    if (!escape_) return 0;
+    const std::size_t n = P_.size();
+    auto outside = [&](std::size_t a) {
+        if (P_.type[a] != fluid || !P_.x[a].allFinite()) return false;  // a non-finite value stays a failure
+        for (int d = 0; d < dim; ++d)
+            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) return true;
+        return false;
+    };
+    std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+    for (std::size_t a = 0; a < n; ++a) count += outside(a);
+    if (count == 0) return 0;
+    std::vector<std::size_t> kept;
+    kept.reserve(n - count);
+    for (std::size_t a = 0; a < n; ++a) {
+        if (!outside(a)) {
+            kept.push_back(a);
+        } else if (escaped_ == 0) {
+            std::cout << "Escaped: fluid particle " << P_.id[a] << " at (" << P_.x[a].transpose()
+                      << ") left the domain at t = " << state_.time << " s and is removed (domain { leaving escape; });"
+                      << " the log lines count the rest" << std::endl;
+        }
+    }
+    // everything that carries per-particle state from step to step, in the order of P
+    P_.permute(kept);
+    scheme_->permute(kept);
+    ParticleSet<dim>::permuteField(x0_, kept);
+    ParticleSet<dim>::permuteField(u0_, kept);
+    ParticleSet<dim>::permuteField(rho0_, kept);
+    const std::size_t m = kept.size();
+    p_.resize(m);
+    c_.resize(m);
+    drhodt_.resize(m);
+    dudt_.resize(m);
+    U_.resize(m);
+    sortNext_ = true;  // the list no longer matches the particles: the next step starts with a sorted build
+    escaped_ += static_cast<long>(count);
+    return count;
+}
+
+template <int dim>
 void SphSolver<dim>::executeFunctionObjects() {
     if (functions_.empty() && !onStep) return;
     updateNeighbours(false);
@@ -276,6 +319,7 @@ void SphSolver<dim>::run() {
     const auto wallStart = std::chrono::steady_clock::now();
     const double tStart = state_.time;
     const long stepStart = state_.step;
+    double particleSteps = 0;  // the particle count can fall (domain { leaving escape; })
     double nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
     double dtFirst = 0;
     const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
@@ -305,6 +349,8 @@ void SphSolver<dim>::run() {
         state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
         state_.deltaT = dt;
         ++state_.step;
+        particleSteps += static_cast<double>(P_.size());
+        removeEscaped();
 
         std::string problem = checkHealth();
         if (problem.empty() && dt < 1e-4 * dtFirst && state_.time < nextWrite)
@@ -347,12 +393,13 @@ void SphSolver<dim>::run() {
         }
         if ((state_.step - stepStart) % logInterval_ == 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-            const double rate = static_cast<double>(n) * static_cast<double>(state_.step - stepStart) / std::max(wall, 1e-9);
+            const double rate = particleSteps / std::max(wall, 1e-9);
             const double eta = wall * (runTime_.endTime() - state_.time) / std::max(state_.time - tStart, 1e-300);
             std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s",
                         state_.time, dt, state_.step, rate, eta);
             if (pass_->usesMomentMatrices() || densityFilter_)
                 std::printf("  Shepard fallbacks = %ld", fallbacks_);  // particle evaluations since the last line
+            if (escaped_ > 0) std::printf("  escaped = %ld", escaped_);
             std::printf("\n");
             fallbacks_ = 0;
             std::fflush(stdout);
@@ -360,8 +407,10 @@ void SphSolver<dim>::run() {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     const long steps = state_.step - stepStart;
-    std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s, %ld neighbour-list builds\n",
-                steps, n, wall, static_cast<double>(n) * steps / std::max(wall, 1e-9), neighbours_.builds());
+    std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s, %ld neighbour-list builds",
+                steps, P_.size(), wall, particleSteps / std::max(wall, 1e-9), neighbours_.builds());
+    if (escaped_ > 0) std::printf(", %ld fluid particles escaped the domain", escaped_);
+    std::printf("\n");
 }
 
 template class SphSolver<2>;

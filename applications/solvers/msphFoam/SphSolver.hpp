@@ -63,6 +63,9 @@ private:
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
+    //- With `domain { leaving escape; }`: removes the fluid particles outside
+    //  the domain (from everything that holds per-particle state); returns how many.
+    std::size_t removeEscaped();
     void executeFunctionObjects();
     //- The state as a time directory; `carried`: with the time scheme's carried state.
     void write(bool carried = true);
@@ -73,6 +76,8 @@ private:
     SphSettings<dim> s_;
     long logInterval_ = 100;
     Vector<dim> domainMin_, domainMax_;
+    bool escape_ = false;       // fluid leaving the domain is removed, not a failure
+    long escaped_ = 0;          // fluid particles removed so far in this run
 
     std::unique_ptr<InteractionPass<dim>> pass_;
     std::unique_ptr<TimeScheme<dim>> scheme_;
