@@ -17,31 +17,42 @@ import sys; sys.path.insert(0, '$MSPH_PROJECT_DIR/etc/postProcessing')
 import msphRun; print(int((msphRun.read_field('0/particles/type') == 0).sum()))")
 cp -r . "$scratch/failing"
 
-echo "domain { min (-0.05 -0.05); max (0.5 0.3); leaving escape; }" >> system/msphSchemes
-cp -r . "$scratch/straight"
-msphFoam > log.msphFoam 2>&1 || fail "msphFoam with leaving escape: $(tail -n 5 log.msphFoam)"
-grep -q "^Escaped: fluid particle" log.msphFoam || fail "no 'Escaped:' line in the log"
-end=$(grep "^End:" log.msphFoam)
-echo "$end"
-escaped=$(echo "$end" | sed -n 's/.*, \([0-9]*\) fluid particles escaped the domain/\1/p')
-[ -n "$escaped" ] && [ "$escaped" -gt 0 ] || fail "the End line counts no escaped particles: $end"
-last=$($PYTHON -c "
+# escapeRun SCHEME: the run with leaving escape and the time scheme SCHEME (velocityVerlet carries its
+# rates from step to step: they must lose the escaped particles too)
+escapeRun() {
+    rm -rf "$scratch/$1" && cp -r "$scratch/pristine" "$scratch/$1" && cd "$scratch/$1"
+    echo "domain { min (-0.05 -0.05); max (0.5 0.3); leaving escape; }" >> system/msphSchemes
+    echo "timeScheme $1;" >> system/msphSchemes
+    cp -r . "$scratch/straight"
+    msphFoam > log.msphFoam 2>&1 || fail "$1, msphFoam with leaving escape: $(tail -n 5 log.msphFoam)"
+    grep -q "^Escaped: fluid particle" log.msphFoam || fail "$1: no 'Escaped:' line in the log"
+    end=$(grep "^End:" log.msphFoam)
+    echo "$1: $end"
+    escaped=$(echo "$end" | sed -n 's/.*, \([0-9]*\) fluid particles escaped the domain/\1/p')
+    [ -n "$escaped" ] && [ "$escaped" -gt 0 ] || fail "$1: the End line counts no escaped particles: $end"
+    last=$($PYTHON -c "
 import sys; sys.path.insert(0, '$MSPH_PROJECT_DIR/etc/postProcessing')
 import msphRun; t = msphRun.latest_time('.'); print(t, int((msphRun.read_field(t + '/particles/type') == 0).sum()))")
-set -- $last
-[ "$1" = 0.4 ] || fail "the run ended at $1, not 0.4"
-[ $(($2 + escaped)) = "$fluid0" ] || fail "fluid at the end $2 + escaped $escaped != fluid at the start $fluid0"
-echo "fluid: $fluid0 at the start, $2 at 0.4 s, $escaped escaped"
-echo "endTime 0.5;" >> system/controlDict
-echo "startFrom latestTime;" >> system/controlDict
-msphFoam > log.restart 2>&1 || fail "restart from 0.4 with fewer particles: $(tail -n 5 log.restart)"
-(cd "$scratch/straight" && echo "endTime 0.5;" >> system/controlDict && msphFoam > log.msphFoam 2>&1) ||
-    fail "the uninterrupted run to 0.5"
-for f in positions U rho id; do
-    cmp -s 0.5/particles/$f "$scratch/straight/0.5/particles/$f" ||
-        fail "0.5/particles/$f: the run continued from 0.4 differs from the uninterrupted one"
-done
-echo "restart from 0.4 to 0.5: bitwise the uninterrupted run's"
+    set -- "$1" $last
+    [ "$2" = 0.4 ] || fail "$1: the run ended at $2, not 0.4"
+    [ $(($3 + escaped)) = "$fluid0" ] || fail "$1: fluid at the end $3 + escaped $escaped != fluid at the start $fluid0"
+    echo "$1: fluid $fluid0 at the start, $3 at 0.4 s, $escaped escaped"
+    echo "endTime 0.5;" >> system/controlDict
+    echo "startFrom latestTime;" >> system/controlDict
+    msphFoam > log.restart 2>&1 || fail "$1: restart from 0.4 with fewer particles: $(tail -n 5 log.restart)"
+    grep -q "escaped = \|fluid particles escaped" log.restart || fail "$1: nothing escaped after the restart"
+    (cd "$scratch/straight" && echo "endTime 0.5;" >> system/controlDict && msphFoam > log.msphFoam 2>&1) ||
+        fail "$1: the uninterrupted run to 0.5"
+    for f in positions U rho id; do
+        cmp -s 0.5/particles/$f "$scratch/straight/0.5/particles/$f" ||
+            fail "$1: 0.5/particles/$f: the run continued from 0.4 differs from the uninterrupted one"
+    done
+    echo "$1: restart from 0.4 to 0.5 bitwise the uninterrupted run's"
+    rm -rf "$scratch/straight"
+}
+cp -r . "$scratch/pristine"
+escapeRun predictorCorrector
+escapeRun velocityVerlet
 
 cd "$scratch/failing"
 echo "domain { min (-0.05 -0.05); max (0.5 0.3); }" >> system/msphSchemes
