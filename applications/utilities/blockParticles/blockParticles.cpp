@@ -28,6 +28,7 @@
 #include "particles/PhysicalProperties.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 namespace msph {
@@ -116,6 +117,18 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
         if (e.dict->found("U")) b.U = e.dict->getVector<dim>("U");
         b.top = topOf(b.min, b.max);
         blocks.push_back(b);
+        // a block that is not a whole number of spacings holds less water than its size says
+        for (int d = 0; d < dim; ++d) {
+            const double length = b.max[d] - b.min[d], rows = std::floor(length / dx + 1e-9);
+            if (length - rows * dx > 1e-6 * dx)
+            {
+                char percent[16];
+                std::snprintf(percent, sizeof percent, "%.1f", 100 * (1 - rows * dx / length));
+                std::cout << "Warning: fluid block '" << e.keyword << "' is " << length << " m along " << "xyz"[d]
+                          << ", not a whole number of dx = " << dx << " m: its " << rows << " rows fill "
+                          << rows * dx << " m (" << percent << "% less); make the block a multiple of dx to fill it\n";
+            }
+        }
         const double top = b.top;
         for (const auto& x : fillBox<dim>(b.min, b.max, dx)) {
             const bool inSolid = std::any_of(walls.begin(), walls.end(), [&](const Wall& w) {
