@@ -51,7 +51,7 @@ add_test(NAME validation.damBreak2D.compareMethods
 set_tests_properties(validation.damBreak2D.compareMethods PROPERTIES ENVIRONMENT "${msph_case_env}" LABELS validation TIMEOUT 3600)
 # The paper's Fig. 5 (Hu & Kashiwagi, point A): four methods at dx = 10, 5,
 # 2.5 mm, about 36 minutes on 2 cores.
-# The Kleefsman tutorial's whole run (6 s of flow; about 6 minutes on 2 cores) and its comparison.
+# The Kleefsman tutorial's whole run (6 s of flow; about 7 minutes on 2 cores) and its comparison.
 msph_case_test(validation.kleefsman3D kleefsman3D.sh LABEL validation ARGS full ${CMAKE_BINARY_DIR}/validation/kleefsman3D)
 add_test(NAME validation.damBreakWall2D.compareMethods
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tutorials/damBreakWall2D/compareMethods --out ${CMAKE_BINARY_DIR}/validation/damBreakWall2D)
