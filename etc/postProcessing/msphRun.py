@@ -6,7 +6,9 @@ run_status(case, app, environment, timeout): the same, (exit status or None past
 end_line(text): (steps, particles, wall time, particle-steps/s) of msphFoam's End line, or None.
 read_field(path): a particle field file, ascii or binary (OpenFOAM layout), as a numpy array.
 time_names(case) / latest_time(case): the case's time directories in time order / the latest one.
+fluid_positions(case, time): the fluid particles' positions at a written time.
 fluid_past_walls(case, time, lower, upper, dx): fluid particles beyond the first row of wall particles.
+fluid_inside_solid(case, time, lower, upper, dx): fluid particles beyond the first row inside a solid box.
 write_results(path, error_name, rows) / read_results(path): a comparison's cost and error per run (csv).
 """
 import os
@@ -79,24 +81,25 @@ def latest_time(case):
     return time_names(case)[-1]
 
 
+def fluid_positions(case, time):
+    """The positions of the fluid particles at `time`."""
+    particles = os.path.join(case, time, "particles")
+    x = read_field(os.path.join(particles, "positions"))
+    return x[read_field(os.path.join(particles, "type")) == 0]
+
+
 def fluid_past_walls(case, time, lower, upper, dx):
     """Fluid particles at `time` farther than dx/2 (the first row of wall particles) outside the wall faces
     lower <= x <= upper (per component; inf for an open side): fluid that crossed a wall."""
-    particles = os.path.join(case, time, "particles")
-    x = read_field(os.path.join(particles, "positions"))
-    fluid = read_field(os.path.join(particles, "type")) == 0
-    out = np.any((x < np.asarray(lower) - dx / 2) | (x > np.asarray(upper) + dx / 2), axis=1)
-    return int(np.sum(fluid & out))
+    x = fluid_positions(case, time)
+    return int(np.sum(np.any((x < np.asarray(lower) - dx / 2) | (x > np.asarray(upper) + dx / 2), axis=1)))
 
 
 def fluid_inside_solid(case, time, lower, upper, dx):
     """Fluid particles at `time` more than dx/2 (the first row of its boundary particles) inside the solid box
     lower <= x <= upper: fluid that entered an obstacle."""
-    particles = os.path.join(case, time, "particles")
-    x = read_field(os.path.join(particles, "positions"))
-    fluid = read_field(os.path.join(particles, "type")) == 0
-    inside = np.all((x > np.asarray(lower) + dx / 2) & (x < np.asarray(upper) - dx / 2), axis=1)
-    return int(np.sum(fluid & inside))
+    x = fluid_positions(case, time)
+    return int(np.sum(np.all((x > np.asarray(lower) + dx / 2) & (x < np.asarray(upper) - dx / 2), axis=1)))
 
 
 RESULT_COLUMNS = ["method", "dx", "steps", "particles", "wall_s", "error"]

@@ -187,9 +187,8 @@ std::string SphSolver<dim>::checkHealth() const {
         if (!(P_.x[a].allFinite() && P_.u[a].allFinite() && std::isfinite(P_.rho[a]))) return 1;
         if (P_.type[a] != fluid) return 0;
         if (std::abs(P_.rho[a] / s_.rho0 - 1) > 0.3) return 2;
-        for (int d = 0; d < dim; ++d)
-            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) return 3 + d;
-        return 0;
+        const int d = outsideAlong(P_.x[a]);
+        return d < 0 ? 0 : 3 + d;
     };
     const std::size_t n = P_.size();
     std::size_t a = n;  // the first failing particle in storage order
@@ -221,19 +220,23 @@ std::string SphSolver<dim>::checkHealth() const {
 }
 
 template <int dim>
-std::size_t SphSolver<dim>::removeEscaped() {
-    if (!escape_) return 0;
+int SphSolver<dim>::outsideAlong(const Vector<dim>& x) const {
+    for (int d = 0; d < dim; ++d)
+        if (x[d] < domainMin_[d] || x[d] > domainMax_[d]) return d;
+    return -1;
+}
+
+template <int dim>
+void SphSolver<dim>::removeEscaped() {
+    if (!escape_) return;
     const std::size_t n = P_.size();
-    auto outside = [&](std::size_t a) {
-        if (P_.type[a] != fluid || !P_.x[a].allFinite()) return false;  // a non-finite value stays a failure
-        for (int d = 0; d < dim; ++d)
-            if (P_.x[a][d] < domainMin_[d] || P_.x[a][d] > domainMax_[d]) return true;
-        return false;
+    auto outside = [&](std::size_t a) {  // a non-finite value stays a failure of the health check
+        return P_.type[a] == fluid && P_.x[a].allFinite() && outsideAlong(P_.x[a]) >= 0;
     };
     std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
     for (std::size_t a = 0; a < n; ++a) count += outside(a);
-    if (count == 0) return 0;
+    if (count == 0) return;
     std::vector<std::size_t> kept;
     kept.reserve(n - count);
     for (std::size_t a = 0; a < n; ++a) {
@@ -259,7 +262,6 @@ std::size_t SphSolver<dim>::removeEscaped() {
     U_.resize(m);
     sortNext_ = true;  // the list no longer matches the particles: the next step starts with a sorted build
     escaped_ += static_cast<long>(count);
-    return count;
 }
 
 template <int dim>

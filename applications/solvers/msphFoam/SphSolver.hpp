@@ -63,9 +63,11 @@ private:
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
+    //- The first axis along which x lies outside the domain, or -1.
+    int outsideAlong(const Vector<dim>& x) const;
     //- With `domain { leaving escape; }`: removes the fluid particles outside
-    //  the domain (from everything that holds per-particle state); returns how many.
-    std::size_t removeEscaped();
+    //  the domain (from everything that holds per-particle state).
+    void removeEscaped();
     void executeFunctionObjects();
     //- The state as a time directory; `carried`: with the time scheme's carried state.
     void write(bool carried = true);

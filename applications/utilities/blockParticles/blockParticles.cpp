@@ -120,8 +120,7 @@ void build(const Arguments& args, const Dictionary& dict, const Time& runTime) {
         // a block that is not a whole number of spacings holds less water than its size says
         for (int d = 0; d < dim; ++d) {
             const double length = b.max[d] - b.min[d], rows = std::floor(length / dx + 1e-9);
-            if (length - rows * dx > 1e-6 * dx)
-            {
+            if (length - rows * dx > 1e-6 * dx) {
                 char percent[16];
                 std::snprintf(percent, sizeof percent, "%.1f", 100 * (1 - rows * dx / length));
                 std::cout << "Warning: fluid block '" << e.keyword << "' is " << length << " m along " << "xyz"[d]
