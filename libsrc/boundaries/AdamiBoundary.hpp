@@ -8,9 +8,20 @@
 // and the wall particle, so a deeper wall layer carries more. Evaluated before
 // every evaluation of the rates (a boundary-from-fluid gather, the kernel of
 // the case compiled in); boundary particles then do not integrate continuity.
-// Negative p_w is clamped to 0 (rho_w >= rho0), as the dynamic model clamps,
-// so that a wall never pulls the fluid; a wall particle with no fluid near
-// takes rho0. Velocities stay zero: walls enter the viscous terms as fixed.
+// p_w is clamped at -rho0 |g| R (R = the kernel's support): a wall particle
+// above the fluid it sees (a wall rising above the free surface) carries the
+// fluid's pressure continued hydrostatically across the waterline, negative
+// by up to rho0 |g| R, which is what balances the push that the fluid's own
+// pressure (the p_a/rho_a^2 part of each pair) exerts against that dry wall;
+// beyond that the fluid's tension is not passed on, so a wall does not hold
+// the fluid by tension. Clamped at 0 instead (rho_w >= rho0, as the dynamic
+// model clamps; this model's rule before 2026-12-17), the dry wall particles
+// pushed the top edge of still water in a 3D tank inward and down at 2.6% of
+// sqrt(g d) within 0.09 s, 4x the 0.7% with this clamp (unit test
+// Walls.DryAdamiWallHoldsNoForceAtTheWaterline), and Lobovsky's sensor 3
+// read the first impact 0.10 late in t sqrt(g/H) (now on time;
+// tutorials/lobovsky2D/README.md). A wall particle with no fluid near takes
+// rho0. Velocities stay zero: walls enter the viscous terms as fixed.
 // The fluid then meets the wall at the pressure it has itself, with no
 // density excess to hold it off: no gap and no trapped pressure.
 //
@@ -30,12 +41,14 @@
 // wall particle and at the face between two: never on fluid at rest. With
 // r0 = 0.5 dx particles slipped between two wall particles (measured).
 //
-//   system/msphSchemes:  boundary { type adami; backstop 0.75; }   // 0: none
+//   system/msphSchemes:  boundary { type adami; backstop 0.75; pressureFloor hydrostatic; }
+//   backstop 0: none; pressureFloor zero: p_w >= 0 (rho_w >= rho0), the rule before 2026-12-17
 #pragma once
 
 #include "kernels/KernelAt.hpp"
 #include "particles/SphModels.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace msph {
@@ -44,7 +57,12 @@ template <int dim, class Kernel>
 class AdamiBoundary final : public BoundaryModel<dim> {
 public:
     AdamiBoundary(const SphSettings<dim>& s, const Dictionary& dict) : s_(s) {
-        dict.checkKeys({"type", "wallViscosity", "backstop"});
+        dict.checkKeys({"type", "wallViscosity", "backstop", "pressureFloor"});
+        const std::string floor = dict.getOrDefault<std::string>("pressureFloor", "hydrostatic");
+        if (floor != "hydrostatic" && floor != "zero")
+            dict.fatal(dict.entry("pressureFloor"),
+                       "unknown pressure floor '" + floor + "'\nValid pressure floors are: hydrostatic zero");
+        hydrostaticFloor_ = floor == "hydrostatic";
         const double f = dict.getPositiveOrDefault("backstop", 0.75, true);
         if (f >= 1) dict.fatal(dict.entry("backstop"), "must lie in [0, 1): a fraction of dx (the fluid sits dx from the wall particles)");
         backstop_ = f * s.dx;
@@ -63,6 +81,8 @@ public:
     void prePass(ParticleSet<dim>& P, const std::vector<double>& p, const NeighbourList<dim>& neighbours) override {
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k(s_.h);
+        // the hydrostatic term's most negative, or 0 (rho_w >= rho0)
+        const double pMin = hydrostaticFloor_ ? -s_.rho0 * s_.g.norm() * Kernel::support * s_.h : 0.0;
 #pragma omp parallel for schedule(static)
         for (std::size_t w = 0; w < n; ++w) {
             if (P.type[w] != boundary) continue;
@@ -78,14 +98,14 @@ public:
                 sumPW += p[f] * W;
                 sumRhoXW += P.rho[f] * s_.g.dot(x_wf) * W;
             });
-            const double p_w = sumW > 0 ? (sumPW + sumRhoXW) / sumW : 0;
-            P.rho[w] = p_w > 0 ? s_.eos.density(p_w) : s_.rho0;
+            P.rho[w] = sumW > 0 ? s_.eos.density(std::max((sumPW + sumRhoXW) / sumW, pMin)) : s_.rho0;
         }
     }
 
 private:
     SphSettings<dim> s_;
     double backstop_ = 0;
+    bool hydrostaticFloor_ = true;  // pressureFloor hydrostatic (the default) or zero
 };
 
 }  // namespace msph

@@ -132,6 +132,11 @@ sed -i 's/^boundary          { type dynamic; }/boundary          { type adami; b
 expectError "backstop out of range" "system/msphSchemes:17: backstop: must lie in [0, 1): a fraction of dx" "" msphFoam
 
 fresh
+sed -i 's/^boundary          { type dynamic; }/boundary          { type adami; pressureFloor negative; }/' system/msphSchemes
+expectError "unknown pressure floor" "system/msphSchemes:17: pressureFloor: unknown pressure floor 'negative'" \
+    "Valid pressure floors are: hydrostatic zero" msphFoam
+
+fresh
 sed -i 's/^boundary          { type dynamic; }/boundary          { type dynamic; backstop 0.75; }/' system/msphSchemes
 expectError "backstop on dynamic walls" "system/msphSchemes:17: backstop: unknown keyword 'backstop'" "" msphFoam
 
