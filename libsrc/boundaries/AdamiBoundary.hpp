@@ -8,20 +8,22 @@
 // and the wall particle, so a deeper wall layer carries more. Evaluated before
 // every evaluation of the rates (a boundary-from-fluid gather, the kernel of
 // the case compiled in); boundary particles then do not integrate continuity.
-// p_w is clamped at -rho0 |g| R (R = the kernel's support): a wall particle
-// above the fluid it sees (a wall rising above the free surface) carries the
-// fluid's pressure continued hydrostatically across the waterline, negative
-// by up to rho0 |g| R, which is what balances the push that the fluid's own
-// pressure (the p_a/rho_a^2 part of each pair) exerts against that dry wall;
-// beyond that the fluid's tension is not passed on, so a wall does not hold
-// the fluid by tension. Clamped at 0 instead (rho_w >= rho0, as the dynamic
-// model clamps; this model's rule before 2026-12-17), the dry wall particles
-// pushed the top edge of still water in a 3D tank inward and down at 2.6% of
-// sqrt(g d) within 0.09 s, 4x the 0.7% with this clamp (unit test
-// Walls.DryAdamiWallHoldsNoForceAtTheWaterline), and Lobovsky's sensor 3
-// read the first impact 0.10 late in t sqrt(g/H) (now on time;
-// tutorials/lobovsky2D/README.md). A wall particle with no fluid near takes
-// rho0. Velocities stay zero: walls enter the viscous terms as fixed.
+// p_w is clamped at 0 (rho_w >= rho0, as the dynamic model clamps), so that a
+// wall never pulls the fluid; with `pressureFloor hydrostatic` (not in Adami
+// et al.) at -rho0 |g| R instead (R = the kernel's support): a wall particle
+// above the fluid it sees (a wall rising above the free surface) then carries
+// the fluid's pressure continued hydrostatically across the waterline,
+// negative by up to rho0 |g| R, which is what balances the push that the
+// fluid's own pressure (the p_a/rho_a^2 part of each pair) exerts against
+// that dry wall; beyond that the fluid's tension is not passed on. Clamped at
+// 0, the dry wall particles push the top edge of still water in a 3D tank
+// inward and down at 2.6% of sqrt(g d) within 0.09 s, against 0.7% with the
+// hydrostatic floor (unit test Walls.DryAdamiWallHoldsNoForceAtTheWaterline).
+// In the dam breaks the floor is not better everywhere (measured 2026-12-17,
+// README.md): Lobovsky's sensor 3 comes on time, but Hu & Kashiwagi's point A
+// reads 8% higher with SPH at 5 mm and mSPH-T-K's front reaches it 0.04 s
+// later at 10 mm, so the default stays 0. A wall particle with no fluid near
+// takes rho0. Velocities stay zero: walls enter the viscous terms as fixed.
 // The fluid then meets the wall at the pressure it has itself, with no
 // density excess to hold it off: no gap and no trapped pressure.
 //
@@ -41,8 +43,8 @@
 // wall particle and at the face between two: never on fluid at rest. With
 // r0 = 0.5 dx particles slipped between two wall particles (measured).
 //
-//   system/msphSchemes:  boundary { type adami; backstop 0.75; pressureFloor hydrostatic; }
-//   backstop 0: none; pressureFloor zero: p_w >= 0 (rho_w >= rho0), the rule before 2026-12-17
+//   system/msphSchemes:  boundary { type adami; backstop 0.75; pressureFloor zero; }
+//   backstop 0: none; pressureFloor hydrostatic: p_w >= -rho0 |g| R
 #pragma once
 
 #include "kernels/KernelAt.hpp"
@@ -58,7 +60,7 @@ class AdamiBoundary final : public BoundaryModel<dim> {
 public:
     AdamiBoundary(const SphSettings<dim>& s, const Dictionary& dict) : s_(s) {
         dict.checkKeys({"type", "wallViscosity", "backstop", "pressureFloor"});
-        const std::string floor = dict.getOrDefault<std::string>("pressureFloor", "hydrostatic");
+        const std::string floor = dict.getOrDefault<std::string>("pressureFloor", "zero");
         if (floor != "hydrostatic" && floor != "zero")
             dict.fatal(dict.entry("pressureFloor"),
                        "unknown pressure floor '" + floor + "'\nValid pressure floors are: hydrostatic zero");
@@ -105,7 +107,7 @@ public:
 private:
     SphSettings<dim> s_;
     double backstop_ = 0;
-    bool hydrostaticFloor_ = true;  // pressureFloor hydrostatic (the default) or zero
+    bool hydrostaticFloor_ = false;  // pressureFloor hydrostatic, or zero (the default)
 };
 
 }  // namespace msph

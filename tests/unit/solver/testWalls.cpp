@@ -16,9 +16,9 @@
 // never pulls), those dry wall particles push the top edge of the water
 // inward and down at 2.6% of sqrt(g d) within 0.09 s (measured), 10x what the
 // same water in a tank whose walls end at the waterline does; taken as
-// extrapolated (pressureFloor hydrostatic, the default) they cancel the push,
+// extrapolated (pressureFloor hydrostatic) they cancel the push,
 // and the top speed over the first 0.15 s stays below 1% of sqrt(g d) (the
-// still-water target); pressureFloor zero, the old rule, at least doubles it.
+// still-water target); pressureFloor zero (the default) at least doubles it.
 #include "../core/TestFiles.hpp"
 #include "SphSolver.hpp"
 #include "core/Libraries.hpp"
