@@ -9,6 +9,7 @@
 // walls, their pressure brought to the floor face (pWall) reads rho0 g d
 // within 2%.
 #include "../core/TestFiles.hpp"
+#include "SolverCase.hpp"
 #include "SphSolver.hpp"
 #include "core/Libraries.hpp"
 
@@ -176,10 +177,7 @@ double topSpeedWithLaminarSPS(const std::string& scheme, const std::string& boun
     test::TempDir dir;
     writeStillWaterCase(dir, endTime, boundary, layers, "timeScheme " + scheme + ";\n" + extraSchemes,
                         "model laminarSPS;\nlaminarSPSCoeffs { nu 1e-6; Cs 0.12; CI 0.00066; }\n");
-    const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
-    loadLibraries(controlDict);
+    const Dictionary controlDict = test::prepareCase(dir);
     SphSolver<2> solver(dir.path(), controlDict);
     solver.run();
     double top = 0;

@@ -20,13 +20,12 @@
 // and the top speed over the first 0.15 s stays below 1% of sqrt(g d) (the
 // still-water target); pressureFloor zero (the default) at least doubles it.
 #include "../core/TestFiles.hpp"
+#include "SolverCase.hpp"
 #include "SphSolver.hpp"
-#include "core/Libraries.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 
 using namespace msph;
 
@@ -61,10 +60,7 @@ Crossings collapsingFront(const std::string& backstop) {
                                                                    "equationOfState { type tait; c0 25; }\n");
     dir.write("constant/turbulenceProperties",
               std::string(header) + "model laminarSPS;\nlaminarSPSCoeffs { nu 1e-6; Cs 0.12; CI 0.00066; }\n");
-    const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
-    loadLibraries(controlDict);
+    const Dictionary controlDict = test::prepareCase(dir);
     SphSolver<2> solver(dir.path(), controlDict);
     Crossings c;
     solver.onStep = [&](const SolverView<2>& v) {
@@ -98,10 +94,7 @@ double stillWaterTopSpeed3D(double wallHeight, double endTime, const std::string
     dir.write("constant/physicalProperties", std::string(header) + "rho0 1000;\ng (0 0 -9.81);\n"
                                                                    "equationOfState { type tait; c0 15.34; }\n");  // 10 sqrt(g d)
     dir.write("constant/turbulenceProperties", std::string(header) + "model artificial;\nartificialCoeffs { alpha 0.08; }\n");
-    const std::string cmd = std::string(MSPH_BIN_DIR) + "/blockParticles -case " + dir.path() + " > " + dir.path("log.blockParticles");
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-    const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
-    loadLibraries(controlDict);
+    const Dictionary controlDict = test::prepareCase(dir);
     SphSolver<3> solver(dir.path(), controlDict);
     double top = 0;
     solver.onStep = [&](const SolverView<3>& v) {
