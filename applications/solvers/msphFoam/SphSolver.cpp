@@ -297,7 +297,7 @@ void SphSolver<dim>::write(bool carried) {
 }
 
 template <int dim>
-void SphSolver<dim>::run() {
+void SphSolver<dim>::start() {
     const std::size_t n = P_.size();
     x0_.resize(n);
     u0_.resize(n);
@@ -309,110 +309,123 @@ void SphSolver<dim>::run() {
     U_.resize(n);
     boundary_->correct(P_);
     updateNeighbours(true);
+    loop_ = Loop{};
+    loop_.wallStart = std::chrono::steady_clock::now();
+    loop_.tStart = state_.time;
+    loop_.stepStart = state_.step;
+    loop_.nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    executeFunctionObjects();  // at the start time too, as OpenFOAM does
+}
 
+template <int dim>
+bool SphSolver<dim>::atEnd() const {
+    return !(state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300);
+}
+
+template <int dim>
+void SphSolver<dim>::run() {
     for (const std::string& name : removeInterruptedWrites(caseDir_))
         std::cout << "Removed " << name << ": a write that an earlier run did not finish (killed?)\n";
-    std::cout << "Particles: " << n << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
+    std::cout << "Particles: " << P_.size() << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
               << " m/s, threads = " << omp_get_max_threads() << "\n"
               << "Starting time loop at t = " << state_.time << " s, end time " << runTime_.endTime() << " s\n"
               << std::flush;
-
-    const auto wallStart = std::chrono::steady_clock::now();
-    const double tStart = state_.time;
-    const long stepStart = state_.step;
-    double particleSteps = 0;  // the particle count can fall (domain { leaving escape; })
-    double nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
-    double dtFirst = 0;
-    const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
-    executeFunctionObjects();  // at the start time too, as OpenFOAM does
+    start();
     const SignalHandlers signals;
+    while (!atEnd())
+        if (!advance()) return;  // stopped by stopAt or a signal, which said so
 
-    while (state_.time < runTime_.endTime() * (1 - 1e-12) - 1e-300) {
-        if (rereadControlDict()) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
-        updateNeighbours(true);
-        x0_ = P_.x;
-        u0_ = P_.u;
-        rho0_ = P_.rho;
-
-        const double dt = scheme_->step(*this, deltaT);
-        if (dtFirst == 0) dtFirst = dt;
-        if (densityFilter_ && (state_.step + 1) % densityFilter_->interval() == 0) {
-            updateNeighbours(false);
-            fallbacks_ += densityFilter_->apply(P_, neighbours_);
-            scheme_->stateChanged();
-        }
-        if (shifting_) {  // a small move of the positions: what the scheme carries stays (as DualSPHysics)
-            updateNeighbours(false);
-            shifting_->apply(P_, neighbours_, dt);
-        }
-
-        const double tOld = state_.time;
-        state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
-        state_.deltaT = dt;
-        ++state_.step;
-        particleSteps += static_cast<double>(P_.size());
-        removeEscaped();
-
-        std::string problem = checkHealth();
-        if (problem.empty() && dt < 1e-4 * dtFirst && state_.time < nextWrite)
-            problem = "collapsing time step: dt fell to " + std::to_string(dt) + " s (from " + std::to_string(dtFirst) + " s)";
-        if (!problem.empty()) {
-            P_.x = x0_;
-            P_.u = u0_;
-            P_.rho = rho0_;
-            state_.time = tOld;
-            --state_.step;
-            write(false);  // the scheme's carried rates belong to the failed step
-            throw FatalError("step " + std::to_string(state_.step + 1) + " at t = " + std::to_string(tOld) +
-                             " s: " + problem + "\nThe last good state was written to " + caseDir_ + "/" +
-                             runTime_.timeName(tOld), FatalError::blowUp);
-        }
-
-        executeFunctionObjects();
-        const bool atWriteTime = state_.time >= nextWrite;
-        const Time::StopAt stopAt = runTime_.stopAt();
-        if (atWriteTime || stopSignal || writeNowSignal || stopAt == Time::StopAt::writeNow) {
-            write();
-            writeNowSignal = 0;
-            if (atWriteTime) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
-        }
-        if (!stopSignal && (stopAt == Time::StopAt::writeNow || stopAt == Time::StopAt::noWriteNow ||
-                            (stopAt == Time::StopAt::nextWrite && atWriteTime))) {
-            std::printf("Stopped by stopAt %s in system/controlDict at t = %.9g s (step %ld)%s\n",
-                        stopAt == Time::StopAt::writeNow ? "writeNow" : stopAt == Time::StopAt::noWriteNow ? "noWriteNow" : "nextWrite",
-                        state_.time, state_.step, stopAt == Time::StopAt::noWriteNow ? ", without writing" : "");
-            std::fflush(stdout);
-            return;
-        }
-        if (stopSignal) {
-            std::printf("Stopped by signal %s at t = %.9g s (step %ld); the state was written to %s/%s\n"
-                        "Continue with startFrom latestTime in system/controlDict.\n",
-                        stopSignal == SIGINT ? "SIGINT" : "SIGTERM", state_.time, state_.step, caseDir_.c_str(),
-                        runTime_.timeName(state_.time).c_str());
-            std::fflush(stdout);
-            return;
-        }
-        if ((state_.step - stepStart) % logInterval_ == 0) {
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-            const double rate = particleSteps / std::max(wall, 1e-9);
-            const double eta = wall * (runTime_.endTime() - state_.time) / std::max(state_.time - tStart, 1e-300);
-            std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s",
-                        state_.time, dt, state_.step, rate, eta);
-            if (pass_->usesMomentMatrices() || densityFilter_)
-                std::printf("  Shepard fallbacks = %ld", fallbacks_);  // particle evaluations since the last line
-            if (escaped_ > 0) std::printf("  escaped = %ld", escaped_);
-            std::printf("\n");
-            fallbacks_ = 0;
-            std::fflush(stdout);
-        }
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-    const long steps = state_.step - stepStart;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_.wallStart).count();
+    const long steps = state_.step - loop_.stepStart;
     std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s, %ld neighbour-list builds",
-                steps, P_.size(), wall, particleSteps / std::max(wall, 1e-9), neighbours_.builds());
+                steps, P_.size(), wall, loop_.particleSteps / std::max(wall, 1e-9), neighbours_.builds());
     if (escaped_ > 0) std::printf(", %ld fluid particles escaped the domain", escaped_);
     std::printf("\n");
+}
+
+template <int dim>
+bool SphSolver<dim>::advance() {
+    double& nextWrite = loop_.nextWrite;
+    const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
+    if (rereadControlDict()) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    updateNeighbours(true);
+    x0_ = P_.x;
+    u0_ = P_.u;
+    rho0_ = P_.rho;
+
+    const double dt = scheme_->step(*this, deltaT);
+    if (loop_.dtFirst == 0) loop_.dtFirst = dt;
+    if (densityFilter_ && (state_.step + 1) % densityFilter_->interval() == 0) {
+        updateNeighbours(false);
+        fallbacks_ += densityFilter_->apply(P_, neighbours_);
+        scheme_->stateChanged();
+    }
+    if (shifting_) {  // a small move of the positions: what the scheme carries stays (as DualSPHysics)
+        updateNeighbours(false);
+        shifting_->apply(P_, neighbours_, dt);
+    }
+
+    const double tOld = state_.time;
+    state_.time = (dt == nextWrite - tOld) ? nextWrite : tOld + dt;
+    state_.deltaT = dt;
+    ++state_.step;
+    loop_.particleSteps += static_cast<double>(P_.size());
+    removeEscaped();
+
+    std::string problem = checkHealth();
+    if (problem.empty() && dt < 1e-4 * loop_.dtFirst && state_.time < nextWrite)
+        problem = "collapsing time step: dt fell to " + std::to_string(dt) + " s (from " + std::to_string(loop_.dtFirst) + " s)";
+    if (!problem.empty()) {
+        P_.x = x0_;
+        P_.u = u0_;
+        P_.rho = rho0_;
+        state_.time = tOld;
+        --state_.step;
+        write(false);  // the scheme's carried rates belong to the failed step
+        throw FatalError("step " + std::to_string(state_.step + 1) + " at t = " + std::to_string(tOld) +
+                         " s: " + problem + "\nThe last good state was written to " + caseDir_ + "/" +
+                         runTime_.timeName(tOld), FatalError::blowUp);
+    }
+
+    executeFunctionObjects();
+    const bool atWriteTime = state_.time >= nextWrite;
+    const Time::StopAt stopAt = runTime_.stopAt();
+    if (atWriteTime || stopSignal || writeNowSignal || stopAt == Time::StopAt::writeNow) {
+        write();
+        writeNowSignal = 0;
+        if (atWriteTime) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    }
+    if (!stopSignal && (stopAt == Time::StopAt::writeNow || stopAt == Time::StopAt::noWriteNow ||
+                        (stopAt == Time::StopAt::nextWrite && atWriteTime))) {
+        std::printf("Stopped by stopAt %s in system/controlDict at t = %.9g s (step %ld)%s\n",
+                    stopAt == Time::StopAt::writeNow ? "writeNow" : stopAt == Time::StopAt::noWriteNow ? "noWriteNow" : "nextWrite",
+                    state_.time, state_.step, stopAt == Time::StopAt::noWriteNow ? ", without writing" : "");
+        std::fflush(stdout);
+        return false;
+    }
+    if (stopSignal) {
+        std::printf("Stopped by signal %s at t = %.9g s (step %ld); the state was written to %s/%s\n"
+                    "Continue with startFrom latestTime in system/controlDict.\n",
+                    stopSignal == SIGINT ? "SIGINT" : "SIGTERM", state_.time, state_.step, caseDir_.c_str(),
+                    runTime_.timeName(state_.time).c_str());
+        std::fflush(stdout);
+        return false;
+    }
+    if ((state_.step - loop_.stepStart) % logInterval_ == 0) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_.wallStart).count();
+        const double rate = loop_.particleSteps / std::max(wall, 1e-9);
+        const double eta = wall * (runTime_.endTime() - state_.time) / std::max(state_.time - loop_.tStart, 1e-300);
+        std::printf("Time = %-12.6g deltaT = %-12.4g step = %-8ld particle-steps/s = %-10.3g ETA = %.0f s",
+                    state_.time, dt, state_.step, rate, eta);
+        if (pass_->usesMomentMatrices() || densityFilter_)
+            std::printf("  Shepard fallbacks = %ld", fallbacks_);  // particle evaluations since the last line
+        if (escaped_ > 0) std::printf("  escaped = %ld", escaped_);
+        std::printf("\n");
+        fallbacks_ = 0;
+        std::fflush(stdout);
+    }
+    return true;
 }
 
 template class SphSolver<2>;

@@ -16,6 +16,7 @@
 #include "particles/SphModels.hpp"
 #include "timeSchemes/TimeScheme.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -30,15 +31,28 @@ public:
     //- Reads the case; the libraries of controlDict must be loaded already.
     SphSolver(const std::string& caseDir, const Dictionary& controlDict);
 
-    //- Run to endTime. A failed health check writes the last good state,
-    //  then throws FatalError with the diagnosis.
+    //- Run to endTime: start(), then advance() until endTime, a stopAt or a
+    //  signal, with the log and the End line. A failed health check writes
+    //  the last good state, then throws FatalError with the diagnosis.
     void run();
+
+    //- What the time loop needs before its first step: storage, the
+    //  boundary's state, the neighbour list, the function objects at the
+    //  start time. Quiet; run() calls it, benchmarks drive the loop themselves.
+    void start();
+    //- Whether the run has reached endTime.
+    bool atEnd() const;
+    //- One step of the time loop (neighbours, the time scheme's stages,
+    //  density filter, shifting, health check, function objects, writes, the
+    //  log line). Returns false where stopAt or a signal ended the run.
+    bool advance();
 
     const ParticleSet<dim>& particles() const { return P_; }
     const std::vector<double>& pressure() const { return p_; }
     const SphSettings<dim>& settings() const { return s_; }
     double time() const { return state_.time; }
     long steps() const { return state_.step; }
+    long neighbourBuilds() const { return neighbours_.builds(); }
 
     //- Called after every step (tests use it to sample).
     std::function<void(const SolverView<dim>&)> onStep;
@@ -89,6 +103,15 @@ private:
     long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
     bool sortNext_ = true;      // re-sort at the next step start (after a write: restarts reproduce the order)
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;
+
+    struct Loop {                     // what the time loop keeps between steps
+        std::chrono::steady_clock::time_point wallStart;
+        double tStart = 0;
+        long stepStart = 0;
+        double particleSteps = 0;     // the particle count can fall (domain { leaving escape; })
+        double nextWrite = 0;
+        double dtFirst = 0;
+    } loop_;
 
     ParticleSet<dim> P_;
     TimeState state_;
