@@ -9,10 +9,13 @@
 //       (8a x 4a, 2 wall layers), dx = a / k;
 //   3D: a 0.6 m cube of water in a 1.6 x 0.6 x 1.0 m tank (tests/bench/damBreak3D),
 //       dx = 0.6 m / k.
-// The case is written to a temporary directory and set up once by
-// blockParticles; the repetitions go on from where the one before stopped, so
-// they time the first steps of the collapse (the neighbour list's builds per
-// step are a counter: a dam break in full flow rebuilds more often).
+// The column starts with the speed sqrt(2 g H) towards the far wall (H its
+// height; a dam break's front runs at about 2 sqrt(g H)), so that the
+// neighbour list is used up and rebuilt as often as in the collapse's full
+// flow (builds per step is a counter), not only in the first microseconds of
+// a fine case at rest. The case is written to a temporary directory and set
+// up once by blockParticles; the repetitions go on from where the one before
+// stopped.
 // Counters: particles (fluid and boundary), particle-steps per second,
 // neighbour-list builds per step, the simulated time reached.
 // Real time, median of 5 repetitions; threads from OMP_NUM_THREADS.
@@ -67,12 +70,12 @@ std::string blockParticlesDict(int k) {
     if (dim == 2) {
         const double a = 0.05715;
         d << "dimension 2;\ndx " << a / k << ";\n"
-          << "fluid { column { type box; min (0 0); max (" << a << " " << 2 * a << "); } }\n"
+          << "fluid { column { type box; min (0 0); max (" << a << " " << 2 * a << "); U (" << std::sqrt(2 * 9.81 * 2 * a) << " 0); } }\n"
           << "walls { tank { type box; min (0 0); max (" << 8 * a << " " << 4 * a
           << "); layers 2; layout lattice; open (yMax); } }\n";
     } else {
         d << "dimension 3;\ndx " << 0.6 / k << ";\n"
-          << "fluid { water { type box; min (0 0 0); max (0.6 0.6 0.6); } }\n"
+          << "fluid { water { type box; min (0 0 0); max (0.6 0.6 0.6); U (" << std::sqrt(2 * 9.81 * 0.6) << " 0 0); } }\n"
           << "walls { tank { type box; min (0 0 0); max (1.6 0.6 1.0); layers 2; open (zMax); } }\n";
     }
     return d.str();
@@ -135,10 +138,11 @@ void step(benchmark::State& state, const std::string& method) {
     state.counters["t"] = solver->time();
 }
 
-//- Steps per repetition: about 1e6 particle-steps (at least 2), from the particle count of resolution k.
+//- Steps per repetition: about 1e6 particle-steps, from the particle count of resolution k, and at
+//  least 5, so that every repetition holds a build of the neighbour list (every 2-5 steps here).
 long iterations(int dim, int k) {
     const double n = dim == 2 ? 2.0 * k * k + 32.0 * k : std::pow(k, 3) + 32.0 * k * k;
-    return std::max(2L, std::lround(1e6 / n));
+    return std::max(5L, std::lround(1e6 / n));
 }
 
 }  // namespace
