@@ -272,12 +272,12 @@ private:
                         const Vector<dim> D = blended ? Vector<dim>(0.5 * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
                                                       : Vector<dim>(p_a * G_ab - p_b * G_ba);
                         const double invRhoRho = 1 / (rho_a * rho_b);
-                        if (fluidA) acc -= (m_b * invRhoRho) * D;
-                        if (fluidB) out.dudt[b] += (m_a * invRhoRho) * D;
+                        if (fluidA) addScaled(acc, -m_b * invRhoRho, D);
+                        if (fluidB) addScaled(out.dudt[b], m_a * invRhoRho, D);
                     } else {
                         const double pressure = Prho_a + pByRho2_[b];
-                        if (fluidA) acc -= (m_b * pressure) * G_ab;
-                        if (fluidB) out.dudt[b] -= (m_a * pressure) * G_ba;
+                        if (fluidA) addScaled(acc, -m_b * pressure, G_ab);
+                        if (fluidB) addScaled(out.dudt[b], -m_a * pressure, G_ba);
                     }
                     if (viscous) {
                         if (fluidA)
@@ -297,12 +297,12 @@ private:
                     if (viscous)
                         S += viscosity_.acceleration(
                             PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, stress(a), stress(b)});
-                    if (fluidA) acc += m_b * S;
-                    if (fluidB) out.dudt[b] -= m_a * S;
+                    if (fluidA) addScaled(acc, m_b, S);
+                    if (fluidB) addScaled(out.dudt[b], -m_a, S);
                     if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
                         const Vector<dim> X = (2 * invRhoSum * k.W(q)) * u_ab;
-                        xsph -= m_b * X;
-                        xsph_[b] += m_a * X;
+                        addScaled(xsph, -m_b, X);
+                        addScaled(xsph_[b], m_a, X);
                     }
                 }
                 if (backstop2 > 0 && fluidA != fluidB && r2 < backstop2 && r2 > 0) {

@@ -12,4 +12,11 @@ namespace msph {
 template <int dim>
 using Vector = Eigen::Matrix<double, dim, 1>;
 
+//- y += s x, component by component: in the large pair loops GCC leaves Eigen's
+//  scaled-vector updates out of line (a call per update per pair).
+template <int dim>
+MSPH_INLINE inline void addScaled(Vector<dim>& y, double s, const Vector<dim>& x) {
+    for (int d = 0; d < dim; ++d) y[d] += s * x[d];
+}
+
 }  // namespace msph
