@@ -52,8 +52,7 @@ struct CachedCase {
 
 template <int dim>
 struct DamBreak final : CachedCase {
-    std::unique_ptr<SphSolver<dim>> solver;
-    ~DamBreak() override { solver.reset(); }
+    std::unique_ptr<SphSolver<dim>> solver;  // destroyed before the base removes its directory
 };
 
 std::unique_ptr<CachedCase> cached;

@@ -313,8 +313,13 @@ void SphSolver<dim>::start() {
     loop_.wallStart = std::chrono::steady_clock::now();
     loop_.tStart = state_.time;
     loop_.stepStart = state_.step;
-    loop_.nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    loop_.nextWrite = upcomingWrite();
     executeFunctionObjects();  // at the start time too, as OpenFOAM does
+}
+
+template <int dim>
+double SphSolver<dim>::upcomingWrite() const {
+    return std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
 }
 
 template <int dim>
@@ -348,7 +353,7 @@ template <int dim>
 bool SphSolver<dim>::advance() {
     double& nextWrite = loop_.nextWrite;
     const auto deltaT = [&](const StepLimits& limits) { return chooseDeltaT(limits, nextWrite); };
-    if (rereadControlDict()) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+    if (rereadControlDict()) nextWrite = upcomingWrite();
     updateNeighbours(true);
     x0_ = P_.x;
     u0_ = P_.u;
@@ -394,7 +399,7 @@ bool SphSolver<dim>::advance() {
     if (atWriteTime || stopSignal || writeNowSignal || stopAt == Time::StopAt::writeNow) {
         write();
         writeNowSignal = 0;
-        if (atWriteTime) nextWrite = std::min(runTime_.nextWriteTime(state_.time), runTime_.endTime());
+        if (atWriteTime) nextWrite = upcomingWrite();
     }
     if (!stopSignal && (stopAt == Time::StopAt::writeNow || stopAt == Time::StopAt::noWriteNow ||
                         (stopAt == Time::StopAt::nextWrite && atWriteTime))) {

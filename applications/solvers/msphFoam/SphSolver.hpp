@@ -73,6 +73,8 @@ private:
     //  `stepStart`: a rebuild may also re-sort the particles.
     void updateNeighbours(bool stepStart);
     double largestSmoothingLength() const;
+    //- The next write time after now, at most endTime.
+    double upcomingWrite() const;
     //- p and c of every particle, after the boundary model's pre-pass where it has one.
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
