@@ -79,7 +79,8 @@ public:
     //  The caller tests the distance against the current support.
     template <class F>
     void forEach(std::size_t a, F&& f) const {
-        for (std::size_t k = start_[a], end = start_[a + 1]; k < end; ++k) f(static_cast<std::size_t>(b_[k]));
+        const std::uint32_t* b = entries(a);
+        for (std::uint32_t k = start_[a], end = end_[a]; k < end; ++k) f(static_cast<std::size_t>(b[k]));
     }
 
     //- Call f(b) for every particle binned within one cell of point p: every
@@ -93,7 +94,8 @@ public:
     //  index) order: over all a, every listed pair exactly once.
     template <class F>
     void forEachUpper(std::size_t a, F&& f) const {
-        for (std::size_t k = upper_[a], end = start_[a + 1]; k < end; ++k) f(static_cast<std::size_t>(b_[k]));
+        const std::uint32_t* b = entries(a);
+        for (std::uint32_t k = upper_[a], end = end_[a]; k < end; ++k) f(static_cast<std::size_t>(b[k]));
     }
 
     //- Call owner(a) for every particle, in parallel, such that no two calls
@@ -112,54 +114,60 @@ public:
     const CellList<dim>& cells() const { return cells_; }
     //- Bytes held per particle (list, offsets, cells, positions at the build).
     double bytesPerParticle() const {
-        const double n = std::max<double>(1, static_cast<double>(start_.size() - 1));
-        return (b_.capacity() * sizeof(std::uint32_t) + (start_.capacity() + upper_.capacity()) * sizeof(std::size_t) +
+        const double n = std::max<double>(1, static_cast<double>(start_.size()));
+        double listed = 0;
+        for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(std::uint32_t));
+        return (listed + (start_.capacity() + end_.capacity() + upper_.capacity()) * sizeof(std::uint32_t) +
                 xBuild_.capacity() * sizeof(Vector<dim>)) / n + 2 * sizeof(std::size_t);
     }
 
 private:
-    //- Two passes over the cells (count, then fill): the same list for any thread count.
+    //- One pass over the cells, block by block of particles (in parallel, any order): each
+    //  block's lists go into that block's own buffer, kept from build to build, so nothing is
+    //  counted twice, copied or allocated again. Every list is the same for any thread count.
     void list(const ParticleSet<dim>& P) {
         const std::size_t n = P.size();
         if (n > std::numeric_limits<std::uint32_t>::max()) fatalCode("neighbour list: more than 2^32 particles");
         const double R2 = radius_ * radius_;
-        start_.assign(n + 1, 0);
-        auto listed = [&](std::size_t a, std::size_t b) {
-            return !(P.type[a] != fluid && P.type[b] != fluid) && (P.x[a] - P.x[b]).squaredNorm() < R2;
-        };
-#pragma omp parallel for schedule(static)
-        for (std::size_t a = 0; a < n; ++a) {
-            std::size_t count = 0;
-            cells_.forEachCandidate(a, [&](std::size_t b) { count += listed(a, b); });
-            start_[a + 1] = count;
-        }
-        for (std::size_t a = 0; a < n; ++a) start_[a + 1] += start_[a];
-        b_.resize(start_[n]);
+        const std::size_t blocks = (n + blockSize - 1) / blockSize;
+        blocks_.resize(blocks);
+        start_.resize(n);
+        end_.resize(n);
         upper_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (std::size_t a = 0; a < n; ++a) {
-            std::size_t k = start_[a], upper = k;
-            const std::size_t cell_a = cells_.cellOf(a);
-            cells_.forEachCandidate(a, [&](std::size_t b) {
-                if (!listed(a, b)) return;
-                b_[k++] = static_cast<std::uint32_t>(b);
-                const std::size_t cell_b = cells_.cellOf(b);
-                if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper = k;  // the candidates come in (cell, index) order
-            });
-            upper_[a] = upper;
+#pragma omp parallel for schedule(dynamic, 1)
+        for (std::size_t block = 0; block < blocks; ++block) {
+            std::vector<std::uint32_t>& own = blocks_[block];
+            own.clear();
+            for (std::size_t a = block * blockSize, last = std::min(n, a + blockSize); a < last; ++a) {
+                const std::size_t cell_a = cells_.cellOf(a);
+                const Vector<dim> x_a = P.x[a];
+                const bool fluidA = P.type[a] == fluid;
+                start_[a] = upper_[a] = static_cast<std::uint32_t>(own.size());
+                cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
+                    if (!(fluidA || P.type[b] == fluid) || (x_a - P.x[b]).squaredNorm() >= R2) return;
+                    own.push_back(static_cast<std::uint32_t>(b));
+                    const std::size_t cell_b = cells_.cellOf(b);  // candidates come in (cell, index) order
+                    if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper_[a] = static_cast<std::uint32_t>(own.size());
+                });
+                end_[a] = static_cast<std::uint32_t>(own.size());
+            }
         }
         xBuild_ = P.x;
         ++builds_;
     }
+
+    //- Particles per block of the list: a block's lists are built by one thread into one buffer.
+    static constexpr std::size_t blockSize = 1024;
+    const std::uint32_t* entries(std::size_t a) const { return blocks_[a / blockSize].data(); }
 
     double skin_;
     double radius_ = 0;
     long builds_ = 0;
     CellList<dim> cells_;
     std::vector<std::size_t> order_;
-    std::vector<std::size_t> start_{0};   // CSR offsets into b_
-    std::vector<std::size_t> upper_;      // per particle, the first entry after it in (cell, index) order
-    std::vector<std::uint32_t> b_;        // neighbours, per particle in cell order
+    std::vector<std::vector<std::uint32_t>> blocks_;  // neighbours of each block of particles, per particle in cell order
+    std::vector<std::uint32_t> start_, end_;          // per particle, its entries in its block's buffer
+    std::vector<std::uint32_t> upper_;                // per particle, the first entry after it in (cell, index) order
     std::vector<Vector<dim>> xBuild_;     // positions at the build
 };
 
