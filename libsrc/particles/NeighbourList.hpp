@@ -151,6 +151,14 @@ private:
                 });
                 end_[a] = static_cast<std::uint32_t>(own.size());
             }
+            // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
+            // in 3D): keep at most 1/8 spare, re-allocated with 1/16 spare for the next build's growth
+            if (own.capacity() > own.size() + own.size() / 8) {
+                std::vector<std::uint32_t> tight;
+                tight.reserve(own.size() + own.size() / 16);
+                tight.assign(own.begin(), own.end());
+                own.swap(tight);
+            }
         }
         xBuild_ = P.x;
         ++builds_;
