@@ -142,13 +142,15 @@ private:
                 const std::size_t cell_a = cells_.cellOf(a);
                 const Vector<dim> x_a = P.x[a];
                 const bool fluidA = P.type[a] == fluid;
-                start_[a] = upper_[a] = static_cast<std::uint32_t>(own.size());
+                std::size_t upper = own.size();
+                start_[a] = static_cast<std::uint32_t>(upper);
                 cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
                     if (!(fluidA || P.type[b] == fluid) || (x_a - P.x[b]).squaredNorm() >= R2) return;
                     own.push_back(static_cast<std::uint32_t>(b));
                     const std::size_t cell_b = cells_.cellOf(b);  // candidates come in (cell, index) order
-                    if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper_[a] = static_cast<std::uint32_t>(own.size());
+                    if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper = own.size();
                 });
+                upper_[a] = static_cast<std::uint32_t>(upper);
                 end_[a] = static_cast<std::uint32_t>(own.size());
             }
             // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
