@@ -23,6 +23,13 @@
 // odd ones: two owners running at once never share a particle, and each
 // particle receives its contributions in an order fixed by the positions
 // alone, the same for any thread count.
+//
+// Storage: each entry is the 2-byte step from the entry before it (the first
+// from a), since a sorted build lists a's neighbours in increasing index, in
+// runs of adjacent cells; a step that does not fit is escaped and the index
+// written in full. The part above a decodes from a as well (a fluid a lists
+// itself last below it). In 3D this is 150 bytes per particle less than
+// 4-byte indices (pass benchmark).
 #pragma once
 
 #include "particles/CellList.hpp"
@@ -79,8 +86,7 @@ public:
     //  The caller tests the distance against the current support.
     template <class F>
     void forEach(std::size_t a, F&& f) const {
-        const std::uint32_t* b = entries(a);
-        for (std::uint32_t k = start_[a], end = end_[a]; k < end; ++k) f(static_cast<std::size_t>(b[k]));
+        decode(entries(a), start_[a], end_[a], a, f);
     }
 
     //- Call f(b) for every particle binned within one cell of point p: every
@@ -94,8 +100,7 @@ public:
     //  index) order: over all a, every listed pair exactly once.
     template <class F>
     void forEachUpper(std::size_t a, F&& f) const {
-        const std::uint32_t* b = entries(a);
-        for (std::uint32_t k = upper_[a], end = end_[a]; k < end; ++k) f(static_cast<std::size_t>(b[k]));
+        decode(entries(a), upper_[a], end_[a], a, f);
     }
 
     //- Call owner(a) for every particle, in parallel, such that no two calls
@@ -116,7 +121,7 @@ public:
     double bytesPerParticle() const {
         const double n = std::max<double>(1, static_cast<double>(start_.size()));
         double listed = 0;
-        for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(std::uint32_t));
+        for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(Word));
         return (listed + (start_.capacity() + end_.capacity() + upper_.capacity()) * sizeof(std::uint32_t) +
                 xBuild_.capacity() * sizeof(Vector<dim>)) / n + 2 * sizeof(std::size_t);
     }
@@ -136,19 +141,26 @@ private:
         upper_.resize(n);
 #pragma omp parallel for schedule(dynamic, 1)
         for (std::size_t block = 0; block < blocks; ++block) {
-            std::vector<std::uint32_t>& own = blocks_[block];
+            std::vector<Word>& own = blocks_[block];
             own.clear();
             for (std::size_t a = block * blockSize, last = std::min(n, a + blockSize); a < last; ++a) {
                 const std::size_t cell_a = cells_.cellOf(a);
                 const Vector<dim> x_a = P.x[a];
                 const bool fluidA = P.type[a] == fluid;
-                std::size_t upper = own.size();
+                std::size_t upper = own.size(), prev = a;
+                bool inUpper = false;
                 start_[a] = static_cast<std::uint32_t>(upper);
                 cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
                     if (!(fluidA || P.type[b] == fluid) || (x_a - P.x[b]).squaredNorm() >= R2) return;
-                    own.push_back(static_cast<std::uint32_t>(b));
                     const std::size_t cell_b = cells_.cellOf(b);  // candidates come in (cell, index) order
-                    if (cell_b < cell_a || (cell_b == cell_a && b <= a)) upper = own.size();
+                    const bool lower = cell_b < cell_a || (cell_b == cell_a && b <= a);
+                    // the upper part is decoded from a on its own: its first entry is a step from a,
+                    // as it is when a (fluid) lists itself last below, or written in full
+                    const bool full = !lower && !inUpper && prev != a;
+                    inUpper = inUpper || !lower;
+                    encode(own, prev, b, full);
+                    prev = b;
+                    if (lower) upper = own.size();
                 });
                 upper_[a] = static_cast<std::uint32_t>(upper);
                 end_[a] = static_cast<std::uint32_t>(own.size());
@@ -156,7 +168,7 @@ private:
             // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
             // in 3D): keep at most 1/8 spare, re-allocated with 1/16 spare for the next build's growth
             if (own.capacity() > own.size() + own.size() / 8) {
-                std::vector<std::uint32_t> tight;
+                std::vector<Word> tight;
                 tight.reserve(own.size() + own.size() / 16);
                 tight.assign(own.begin(), own.end());
                 own.swap(tight);
@@ -168,16 +180,52 @@ private:
 
     //- Particles per block of the list: a block's lists are built by one thread into one buffer.
     static constexpr std::size_t blockSize = 1024;
-    const std::uint32_t* entries(std::size_t a) const { return blocks_[a / blockSize].data(); }
+
+    //- Entries are 2-byte steps from the previous one (the first from a): a sorted list's
+    //  neighbours come in increasing index, in runs of adjacent cells. An entry written in full
+    //  (a step beyond +-32767: between slabs of a large case, or out of order after an unsorted
+    //  build; the first above a where a does not list itself) is the escape word and two words.
+    using Word = std::int16_t;
+    static constexpr Word escape = std::numeric_limits<Word>::min();
+
+    static void encode(std::vector<Word>& own, std::size_t prev, std::size_t b, bool full) {
+        const auto step = static_cast<std::ptrdiff_t>(b) - static_cast<std::ptrdiff_t>(prev);
+        if (!full && step > escape && step <= std::numeric_limits<Word>::max()) {
+            own.push_back(static_cast<Word>(step));
+        } else {
+            own.push_back(escape);
+            own.push_back(static_cast<Word>(static_cast<std::uint16_t>(b & 0xffffu)));
+            own.push_back(static_cast<Word>(static_cast<std::uint16_t>(b >> 16)));
+        }
+    }
+
+    const Word* entries(std::size_t a) const { return blocks_[a / blockSize].data(); }
+
+    //- Call f(b) for the words [k, end) of a's list, k its start or its upper part's.
+    template <class F>
+    MSPH_INLINE static void decode(const Word* w, std::uint32_t k, std::uint32_t end, std::size_t a, F& f) {
+        std::size_t prev = a;
+        while (k < end) {
+            const Word step = w[k++];
+            if (step == escape) [[unlikely]] {
+                prev = static_cast<std::size_t>(static_cast<std::uint16_t>(w[k])) |
+                       static_cast<std::size_t>(static_cast<std::uint16_t>(w[k + 1])) << 16;
+                k += 2;
+            } else {
+                prev += static_cast<std::size_t>(static_cast<std::ptrdiff_t>(step));
+            }
+            f(prev);
+        }
+    }
 
     double skin_;
     double radius_ = 0;
     long builds_ = 0;
     CellList<dim> cells_;
     std::vector<std::size_t> order_;
-    std::vector<std::vector<std::uint32_t>> blocks_;  // neighbours of each block of particles, per particle in cell order
-    std::vector<std::uint32_t> start_, end_;          // per particle, its entries in its block's buffer
-    std::vector<std::uint32_t> upper_;                // per particle, the first entry after it in (cell, index) order
+    std::vector<std::vector<Word>> blocks_;  // neighbours of each block of particles, per particle in cell order
+    std::vector<std::uint32_t> start_, end_; // per particle, its words in its block's buffer
+    std::vector<std::uint32_t> upper_;       // per particle, the first word after it in (cell, index) order
     std::vector<Vector<dim>> xBuild_;     // positions at the build
 };
 

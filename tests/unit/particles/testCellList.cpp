@@ -181,3 +181,37 @@ TEST(NeighbourList, SortedBuildOrdersByCellAndId) {
         ASSERT_EQ(la, lb) << "the lists are taken in the same order";
     }
 }
+
+// The list stores 2-byte steps between neighbours and escapes those that do not
+// fit: an unsorted build of particles in random order (most steps beyond +-32767
+// and many negative) lists the same pairs as the cell list, each pair once above.
+TEST(NeighbourList, LargeStepsAreEscaped) {
+    const std::size_t n = 70000;
+    ParticleSet<2> P = randomParticles<2>(n, 1.0, 14);
+    const double support = 0.01, skin = 0.2 * support, R = support + skin;
+    NeighbourList<2> list(skin);
+    list.build(P, support);
+    CellList<2> cells;
+    cells.build(P.x, R);
+    std::size_t pairs = 0, far = 0, upperPairs = 0;
+    std::vector<std::size_t> upperCount(n, 0);
+    for (std::size_t a = 0; a < n; ++a) {
+        std::set<std::size_t> expected;
+        cells.forEachCandidate(a, [&](std::size_t b) {
+            if ((P.x[a] - P.x[b]).norm() < R && (P.type[a] == fluid || P.type[b] == fluid)) expected.insert(b);
+        });
+        const auto found = listed(list, a);
+        ASSERT_EQ(found, expected) << "particle " << a;
+        pairs += expected.size();
+        for (std::size_t b : expected) far += (b > a ? b - a : a - b) > 32767;
+        list.forEachUpper(a, [&](std::size_t b) {
+            ++upperPairs;
+            ++upperCount[b];
+            EXPECT_TRUE(found.count(b)) << "upper entry " << b << " of " << a << " not in its list";
+        });
+    }
+    EXPECT_GT(far, pairs / 4) << "the test must have steps that do not fit in 2 bytes";
+    std::size_t selfPairs = 0;
+    for (std::size_t a = 0; a < n; ++a) selfPairs += P.type[a] == fluid;
+    EXPECT_EQ(2 * upperPairs, pairs - selfPairs) << "every pair of two particles once in the upper lists";
+}
