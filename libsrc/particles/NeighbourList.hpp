@@ -143,26 +143,22 @@ private:
         for (std::size_t block = 0; block < blocks; ++block) {
             std::vector<Word>& own = blocks_[block];
             own.clear();
+            std::vector<std::uint32_t> listed;  // one particle's neighbours, then encoded
+            listed.reserve(256);
             for (std::size_t a = block * blockSize, last = std::min(n, a + blockSize); a < last; ++a) {
                 const std::size_t cell_a = cells_.cellOf(a);
                 const Vector<dim> x_a = P.x[a];
                 const bool fluidA = P.type[a] == fluid;
-                std::size_t upper = own.size(), prev = a;
-                bool inUpper = false;
-                start_[a] = static_cast<std::uint32_t>(upper);
+                std::size_t lower = 0;  // how many come before a in (cell, index) order
+                listed.clear();
                 cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
                     if (!(fluidA || P.type[b] == fluid) || (x_a - P.x[b]).squaredNorm() >= R2) return;
+                    listed.push_back(static_cast<std::uint32_t>(b));
                     const std::size_t cell_b = cells_.cellOf(b);  // candidates come in (cell, index) order
-                    const bool lower = cell_b < cell_a || (cell_b == cell_a && b <= a);
-                    // the upper part is decoded from a on its own: its first entry is a step from a,
-                    // as it is when a (fluid) lists itself last below, or written in full
-                    const bool full = !lower && !inUpper && prev != a;
-                    inUpper = inUpper || !lower;
-                    encode(own, prev, b, full);
-                    prev = b;
-                    if (lower) upper = own.size();
+                    if (cell_b < cell_a || (cell_b == cell_a && b <= a)) lower = listed.size();
                 });
-                upper_[a] = static_cast<std::uint32_t>(upper);
+                start_[a] = static_cast<std::uint32_t>(own.size());
+                upper_[a] = static_cast<std::uint32_t>(encodeList(own, listed, lower, a));
                 end_[a] = static_cast<std::uint32_t>(own.size());
             }
             // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
@@ -197,6 +193,36 @@ private:
             own.push_back(static_cast<Word>(static_cast<std::uint16_t>(b & 0xffffu)));
             own.push_back(static_cast<Word>(static_cast<std::uint16_t>(b >> 16)));
         }
+    }
+
+    //- Append a's entries (listed, the first `lower` of them before a); returns the word where
+    //  the part above a starts. That part is decoded from a on its own: its first entry is a step
+    //  from a as it is when a (fluid) lists itself last below, or written in full. Where every
+    //  step fits (nearly always) the words are written in one loop that vectorises.
+    static std::size_t encodeList(std::vector<Word>& own, const std::vector<std::uint32_t>& listed, std::size_t lower,
+                           std::size_t a) {
+        const std::size_t count = listed.size(), w = own.size();
+        if (count == 0) return w;
+        own.resize(w + count);
+        Word* out = own.data() + w;
+        const auto first = static_cast<std::int64_t>(listed[0]) - static_cast<std::int64_t>(a);
+        bool fits = first > escape && first <= std::numeric_limits<Word>::max() &&
+                    (lower == 0 || lower == count || listed[lower - 1] == a);
+        out[0] = static_cast<Word>(first);
+        for (std::size_t k = 1; k < count; ++k) {
+            const auto step = static_cast<std::int64_t>(listed[k]) - static_cast<std::int64_t>(listed[k - 1]);
+            fits &= step > escape && step <= std::numeric_limits<Word>::max();
+            out[k] = static_cast<Word>(step);
+        }
+        if (fits) return w + lower;
+        own.resize(w);
+        std::size_t prev = a, upper = w;
+        for (std::size_t k = 0; k < count; ++k) {
+            if (k == lower) upper = own.size();
+            encode(own, prev, listed[k], k == lower && prev != a);
+            prev = listed[k];
+        }
+        return lower == count ? own.size() : upper;
     }
 
     const Word* entries(std::size_t a) const { return blocks_[a / blockSize].data(); }
