@@ -103,6 +103,8 @@ public:
     }
 
     double cellSize() const { return cellSize_; }
+    //- The lowest corner of the particles binned at the build.
+    const Vector<dim>& origin() const { return origin_; }
 
     //- The cell particle a was binned in (cells are numbered in iteration
     //  order: forEachCandidate visits them in increasing number).

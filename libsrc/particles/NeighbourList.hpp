@@ -36,6 +36,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -57,9 +58,11 @@ public:
         const std::size_t n = P.size();
         double maxDisp2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxDisp2)
-        for (std::size_t a = 0; a < n; ++a) maxDisp2 = std::max(maxDisp2, (P.x[a] - xBuild_[a]).squaredNorm());
+        for (std::size_t a = 0; a < n; ++a)
+            maxDisp2 = std::max(maxDisp2, (P.x[a] - cells_.origin() - xBuild_[a].template cast<double>()).squaredNorm());
         const double room = radius_ - support;  // what the displacement of two particles may use
-        return room >= 0 && 4 * maxDisp2 <= room * room;
+        const double disp = std::sqrt(maxDisp2) + buildRounding_;  // at least the true largest displacement
+        return room >= 0 && 2 * disp <= room;
     }
 
     //- Build for `support` [m], reordering P by (cell, id); returns the order
@@ -123,7 +126,7 @@ public:
         double listed = 0;
         for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(Word));
         return (listed + (start_.capacity() + end_.capacity() + upper_.capacity()) * sizeof(std::uint32_t) +
-                xBuild_.capacity() * sizeof(Vector<dim>)) / n + 2 * sizeof(std::size_t);
+                xBuild_.capacity() * sizeof(BuildPosition)) / n + 2 * sizeof(std::size_t);
     }
 
 private:
@@ -170,7 +173,17 @@ private:
                 own.swap(tight);
             }
         }
-        xBuild_ = P.x;
+        // the positions at the build from the cells' origin, in single precision: valid() adds the
+        // largest rounding to the displacement, so it never passes a list the exact test would not
+        xBuild_.resize(n);
+        double rounding2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : rounding2)
+        for (std::size_t a = 0; a < n; ++a) {
+            const Vector<dim> x = P.x[a] - cells_.origin();
+            xBuild_[a] = x.template cast<float>();
+            rounding2 = std::max(rounding2, (xBuild_[a].template cast<double>() - x).squaredNorm());
+        }
+        buildRounding_ = std::sqrt(rounding2);
         ++builds_;
     }
 
@@ -252,7 +265,9 @@ private:
     std::vector<std::vector<Word>> blocks_;  // neighbours of each block of particles, per particle in cell order
     std::vector<std::uint32_t> start_, end_; // per particle, its words in its block's buffer
     std::vector<std::uint32_t> upper_;       // per particle, the first word after it in (cell, index) order
-    std::vector<Vector<dim>> xBuild_;     // positions at the build
+    using BuildPosition = Eigen::Matrix<float, dim, 1>;
+    std::vector<BuildPosition> xBuild_;  // positions at the build from cells_.origin()
+    double buildRounding_ = 0;           // the largest |x - xBuild_| at the build
 };
 
 }  // namespace msph
