@@ -7,8 +7,10 @@
 // every pair within the current support r_s as long as
 //     r_s + 2 max_a |x_a - x_a(build)| <= R,
 // whatever moved the particles: a stage, a whole step, a density filter or
-// several steps. valid() tests exactly that, so the rule assumes no time
-// scheme; the solver asks before every use.
+// several steps. valid() tests that, with the positions at the build held in
+// single precision and their largest rounding added to the displacement (so
+// it never accepts what the exact test would refuse); the rule assumes no
+// time scheme, and the solver asks before every use.
 //
 // A sorted build also reorders the particles by (cell, id), a key that
 // depends on the positions alone, so a run continued from a written time
@@ -211,9 +213,9 @@ private:
     //- Append a's entries (listed, the first `lower` of them before a); returns the word where
     //  the part above a starts. That part is decoded from a on its own: its first entry is a step
     //  from a as it is when a (fluid) lists itself last below, or written in full. Where every
-    //  step fits (nearly always) the words are written in one loop that vectorises.
-    static std::size_t encodeList(std::vector<Word>& own, const std::vector<std::uint32_t>& listed, std::size_t lower,
-                           std::size_t a) {
+    //  step fits (nearly always) the words are written in one loop without branches.
+    static std::size_t encodeList(std::vector<Word>& own, const std::vector<std::uint32_t>& listed,
+                                  std::size_t lower, std::size_t a) {
         const std::size_t count = listed.size(), w = own.size();
         if (count == 0) return w;
         own.resize(w + count);
