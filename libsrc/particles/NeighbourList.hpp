@@ -192,10 +192,7 @@ private:
     //- Particles per block of the list: a block's lists are built by one thread into one buffer.
     static constexpr std::size_t blockSize = 1024;
 
-    //- Entries are 2-byte steps from the previous one (the first from a): a sorted list's
-    //  neighbours come in increasing index, in runs of adjacent cells. An entry written in full
-    //  (a step beyond +-32767: between slabs of a large case, or out of order after an unsorted
-    //  build; the first above a where a does not list itself) is the escape word and two words.
+    //- An entry (see the header): a 2-byte step, or the escape word and the index in two words.
     using Word = std::int16_t;
     static constexpr Word escape = std::numeric_limits<Word>::min();
 

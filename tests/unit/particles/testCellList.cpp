@@ -183,8 +183,8 @@ TEST(NeighbourList, SortedBuildOrdersByCellAndId) {
 }
 
 // The list stores 2-byte steps between neighbours and escapes those that do not
-// fit: an unsorted build of particles in random order (most steps beyond +-32767
-// and many negative) lists the same pairs as the cell list, each pair once above.
+// fit: an unsorted build of particles in random order (one step in seven beyond
+// +-32767, 3e5 escapes) lists the same pairs as the cell list, each pair once above.
 TEST(NeighbourList, LargeStepsAreEscaped) {
     const std::size_t n = 70000;
     ParticleSet<2> P = randomParticles<2>(n, 1.0, 14);
@@ -194,7 +194,6 @@ TEST(NeighbourList, LargeStepsAreEscaped) {
     CellList<2> cells;
     cells.build(P.x, R);
     std::size_t pairs = 0, far = 0, upperPairs = 0;
-    std::vector<std::size_t> upperCount(n, 0);
     for (std::size_t a = 0; a < n; ++a) {
         std::set<std::size_t> expected;
         cells.forEachCandidate(a, [&](std::size_t b) {
@@ -203,14 +202,17 @@ TEST(NeighbourList, LargeStepsAreEscaped) {
         const auto found = listed(list, a);
         ASSERT_EQ(found, expected) << "particle " << a;
         pairs += expected.size();
-        for (std::size_t b : expected) far += (b > a ? b - a : a - b) > 32767;
+        std::size_t prev = a;  // the steps as stored: from a, then from the entry before
+        list.forEach(a, [&](std::size_t b) {
+            far += (b > prev ? b - prev : prev - b) > 32767;
+            prev = b;
+        });
         list.forEachUpper(a, [&](std::size_t b) {
             ++upperPairs;
-            ++upperCount[b];
             EXPECT_TRUE(found.count(b)) << "upper entry " << b << " of " << a << " not in its list";
         });
     }
-    EXPECT_GT(far, pairs / 4) << "the test must have steps that do not fit in 2 bytes";
+    EXPECT_GT(far, pairs / 10) << "the test must have steps that do not fit in 2 bytes";
     std::size_t selfPairs = 0;
     for (std::size_t a = 0; a < n; ++a) selfPairs += P.type[a] == fluid;
     EXPECT_EQ(2 * upperPairs, pairs - selfPairs) << "every pair of two particles once in the upper lists";
