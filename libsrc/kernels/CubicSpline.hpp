@@ -26,6 +26,11 @@ struct CubicSpline {
         const double s = std::max(2 - q, 0.0), t = std::max(1 - q, 0.0);
         return 3 * t * t - 0.75 * s * s;
     }
+    //- d2 f / d q2 = 3/2 (2 - q)_+ - 6 (1 - q)_+
+    static double d2f(double q) {
+        const double s = std::max(2 - q, 0.0), t = std::max(1 - q, 0.0);
+        return 1.5 * s - 6 * t;
+    }
 };
 
 }  // namespace msph

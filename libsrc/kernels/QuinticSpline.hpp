@@ -24,6 +24,10 @@ struct QuinticSpline {
         const double s3 = std::max(3 - q, 0.0), s2 = std::max(2 - q, 0.0), s1 = std::max(1 - q, 0.0);
         return -5 * p4(s3) + 30 * p4(s2) - 75 * p4(s1);
     }
+    static double d2f(double q) {
+        const double s3 = std::max(3 - q, 0.0), s2 = std::max(2 - q, 0.0), s1 = std::max(1 - q, 0.0);
+        return 20 * s3 * s3 * s3 - 120 * s2 * s2 * s2 + 300 * s1 * s1 * s1;
+    }
 
 private:
     static double p4(double s) {

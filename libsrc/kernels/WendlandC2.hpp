@@ -23,6 +23,10 @@ struct WendlandC2 {
         const double s = std::max(1 - 0.5 * q, 0.0);
         return -5 * q * s * s * s;
     }
+    static double d2f(double q) {
+        const double s = std::max(1 - 0.5 * q, 0.0);
+        return s * s * (7.5 * q - 5 * s);
+    }
 };
 
 }  // namespace msph

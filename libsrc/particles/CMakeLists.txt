@@ -1,3 +1,3 @@
 msph_library(msphParticles
-  SOURCES SphModels.cpp ParticleIO.cpp ParticleGenerators.cpp PhysicalProperties.cpp CaseSettings.cpp
+  SOURCES SphModels.cpp ParticleIO.cpp ParticleGenerators.cpp PhysicalProperties.cpp CaseSettings.cpp LatticeStability.cpp
   LINK msphCore OpenMP::OpenMP_CXX)

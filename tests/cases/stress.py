@@ -4,10 +4,11 @@
   stillWater3D   a tank 0.24 x 0.24 m of water 0.24 m deep, dx = 0.02 m, 10 s (--short: 0.5 s,
                  no blow-up and no fluid through a wall checked, the rest reported), with
                  the settings of tutorials/damBreakWall2D/<method> (adami walls, 3 layers,
-                 velocityVerlet): the floor probe against rho0 g (d - h) (it samples h
-                 above the floor face) within 3%, the top speed below 1% of sqrt(g d), no
-                 fluid through a wall; the drift of the total energy (kinetic + potential +
-                 the Tait equation's internal energy, fluid particles) reported.
+                 velocityVerlet) with THREE_D's kernel (below): the floor probe
+                 against rho0 g (d - h) (it samples h above the floor face) within 3%, the
+                 top speed below 1% of sqrt(g d), no fluid through a wall; the drift of the
+                 total energy (kinetic + potential + the Tait equation's internal energy,
+                 fluid particles) reported.
   violentImpact  the dam-break column made three times as tall (0.4 s; c0 by the paper's
                  rule, 41.6 m/s), and a block of water thrown at 10 m/s onto the side wall
                  of the tank, closed (U (10 0); c0 = 100 m/s, ten times the jet; 0.1 s), each
@@ -133,12 +134,17 @@ def energy(case, time, c0, g):
 
 # ---------------------------------------------------------------------------------------------------------------
 
+# What 3D still water changes in the 2D tutorials' settings (README, Stability): a kernel that holds the cubic
+# lattice at rest under pressure (the cubic spline does at no hdx in 3D: particles/LatticeStability.hpp; msphFoam
+# warns). --extra entries come after it and override it.
+THREE_D = "kernel wendlandC2;\nsmoothingLength { hdx 1.4; variable false; }\n"
+
+
 def still_water_3d(method, root, short, extra="", turbulence="", end=None):
     """extra: appended to the method's msphSchemes; turbulence: replaces its turbulenceProperties."""
     d, L = 0.24, 0.24
     dx = 0.02
     end = end or (0.5 if short else 10)
-    h = 1.25 * dx
     c0 = 10 * np.sqrt(G * d)
     case = make_case(
         root, f"stillWater3D-{method}", method, "damBreakWall2D",
@@ -148,12 +154,13 @@ def still_water_3d(method, root, short, extra="", turbulence="", end=None):
         f"endTime {end};\nwriteInterval {end / 4};\n",
         f"noise {{ type hydrostaticDeviation; writeInterval 0.01; }}\n"
         f"bottom {{ type probes; fields (p); probeLocations (({L / 2} {L / 2} 0)); writeInterval 0.01; }}\n",
-        extra, turbulence)
+        THREE_D + extra, turbulence)
     outcome, detail, text = run(case)
     r = {"method": method, "outcome": outcome, "detail": detail, "case": case}
     if outcome != "ran":
         return r
     r["steps"], r["particles"], r["wall"], _ = msphRun.end_line(text)
+    h = float(re.search(r", h = ([0-9.e+-]+) m,", text).group(1))  # the run's smoothing length
     noise = ce.read_columns(os.path.join(case, "postProcessing", "noise", "0", "deviation"))
     t = noise[:, 0]
     last = t >= 0.75 * t[-1]

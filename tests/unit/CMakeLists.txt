@@ -23,7 +23,7 @@ set_target_properties(msphTestUserModel PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CM
 
 msph_unit_test(testCore SOURCES core/testDictionary.cpp core/testRegistry.cpp core/testFieldIO.cpp LINK msphParticles)
 add_dependencies(testCore msphTestUserModel)
-msph_unit_test(testKernels SOURCES kernels/testKernels.cpp LINK msphKernels)
+msph_unit_test(testKernels SOURCES kernels/testKernels.cpp kernels/testLatticeStability.cpp LINK msphKernels)
 msph_unit_test(testParticles SOURCES particles/testCellList.cpp particles/testParticles.cpp LINK msphParticles)
 msph_unit_test(testSolver SOURCES solver/testStillWater.cpp solver/testRotatingPatch.cpp solver/testNeighbours.cpp solver/testWalls.cpp LINK msphFoamSolver)
 add_dependencies(testSolver msphKernels msphCorrections msphTurbulence msphBoundaries msphSampling)

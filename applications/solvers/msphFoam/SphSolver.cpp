@@ -1,6 +1,7 @@
 #include "SphSolver.hpp"
 
 #include "particles/CaseSettings.hpp"
+#include "particles/LatticeStability.hpp"
 
 #include <omp.h>
 
@@ -69,6 +70,7 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     s_.boundaryContinuity = boundary_->integratesDensity();
     s_.wallBackstop = boundary_->backstop();
     pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
+    latticeWarning_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"));
 
     std::vector<double> pRead;
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
@@ -334,6 +336,7 @@ void SphSolver<dim>::run() {
     std::cout << "Particles: " << P_.size() << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
               << " m/s, threads = " << omp_get_max_threads() << "\n"
+              << (latticeWarning_.empty() ? "" : latticeWarning_ + "\n")
               << "Starting time loop at t = " << state_.time << " s, end time " << runTime_.endTime() << " s\n"
               << std::flush;
     start();
