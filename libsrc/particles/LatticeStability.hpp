@@ -25,6 +25,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace msph {
