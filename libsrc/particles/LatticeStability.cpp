@@ -4,6 +4,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -52,8 +54,7 @@ template <int dim>
 LatticeStability analyse(const SmoothingKernel& kernel, double hdx, int samples) {
     using Mat = typename LatticeSums<dim>::Matrix;
     const LatticeSums<dim> sums(kernel, hdx);
-    LatticeStability worst;
-    worst.lambdaMin = 1e300;
+    double lambdaMin = 1e300;
     std::array<int, 3> i{};
     const int iz = dim == 3 ? samples : 0;
     for (i[2] = 0; i[2] <= iz; ++i[2])
@@ -74,12 +75,9 @@ LatticeStability analyse(const SmoothingKernel& kernel, double hdx, int samples)
                     lambda = Eigen::SelfAdjointEigenSolver<Mat>(P * K * P + big * e * e.transpose(),
                                                                 Eigen::EigenvaluesOnly).eigenvalues()[0];
                 }
-                if (lambda < worst.lambdaMin) {
-                    worst.lambdaMin = lambda;
-                    for (int d = 0; d < dim; ++d) worst.k[d] = static_cast<double>(i[d]) / samples;
-                }
+                lambdaMin = std::min(lambdaMin, lambda);
             }
-    return worst;
+    return LatticeStability{lambdaMin};
 }
 
 }  // namespace
@@ -103,22 +101,22 @@ std::string latticeWarning(const std::string& kernel, int dim, double hdx, const
                   "does not damp it: water at rest rearranges and moves (README, Stability).",
                   kernel.c_str(), hdx, dim == 3 ? "cubic" : "square", s.growthRate(), viscosityModel.c_str());
     std::string text = head;
-    // the stable hdx nearest to the case's, for each registered kernel, in steps of 0.05
+    // the stable hdx nearest to the case's (the lower of two as near), for each registered kernel, in steps
+    // of 0.05 over [1, 2]: the candidates in order of distance, the first stable one taken
+    std::vector<double> candidates;
+    for (int j = 20; j <= 40; ++j) candidates.push_back(0.05 * j);
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [hdx](double x, double y) { return std::abs(x - hdx) < std::abs(y - hdx); });
     std::string choices;
     for (const std::string& name : SmoothingKernel::table().names()) {
         const auto k = (*SmoothingKernel::table().find(name))(dim);
-        double best = -1;
-        for (int j = 20; j <= 40; ++j) {
-            const double t = 0.05 * j;
-            if ((best < 0 || std::abs(t - hdx) < std::abs(best - hdx)) && latticeStability(*k, dim, t, 12).stable() &&
-                latticeStability(*k, dim, t).stable())
-                best = t;
-        }
-        if (best > 0) {
-            char c[128];
-            std::snprintf(c, sizeof c, "%s %s with hdx %.2f", choices.empty() ? "" : ",", name.c_str(), best);
-            choices += c;
-        }
+        for (const double t : candidates)
+            if (latticeStability(*k, dim, t, 12).stable() && latticeStability(*k, dim, t).stable()) {
+                char c[128];
+                std::snprintf(c, sizeof c, "%s %s with hdx %.2f", choices.empty() ? "" : ",", name.c_str(), t);
+                choices += c;
+                break;
+            }
     }
     if (!choices.empty()) text += "\n  Stable in " + std::to_string(dim) + "D:" + choices + ".";
     return text;

@@ -23,7 +23,6 @@
 #include "particles/SmoothingKernel.hpp"
 #include "particles/Vector.hpp"
 
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,7 +45,6 @@ private:
 
 struct LatticeStability {
     double lambdaMin = 0;                  // lowest eigenvalue of K across g (dimensionless): < 0 unstable
-    std::array<double, 3> k{0, 0, 0};      // its wave vector / (pi/dx)
     //- Stable within the sampling (a tolerance of 1e-6, round-off of the lattice sums).
     bool stable() const { return lambdaMin >= -1e-6; }
     //- The growth rate of the unstable mode in sqrt(p0/rho0)/dx (0 where stable).
