@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <utility>
 
 namespace msph {
 
@@ -87,6 +88,60 @@ struct SymmetricMoments {
     void setFull(const MomentMatrix<dim>& M) {
         for (int i = 0; i < n; ++i)
             for (int j = i; j < n; ++j) v[index(i, j)] = 0.5 * (M(i, j) + M(j, i));
+    }
+};
+
+//- The correction gather's sums for one particle a, over its neighbours b:
+//    A_a = sum w_b p p^T,  N_a = sum w_b p u_ba^T,  M_a = sum w'_b p u_ba^T
+//  held as columns of four doubles (GCC's vector extension, also Clang's), so
+//  that p and the 4 + 3 + 3 columns (3D) stay in registers: built through
+//  Eigen's fixed-size types, p was assembled in memory piece by piece and read
+//  back whole at every pair (a store-forwarding stall, 30% of the gather's
+//  samples). The same products and sums as an Eigen outer product, in the
+//  same order. In 2D the fourth lane is unused.
+template <int dim>
+struct MomentSums {
+    static_assert(dim == 2 || dim == 3);
+    using Column = double __attribute__((vector_size(4 * sizeof(double))));
+    Column A[dim + 1] = {}, N[dim] = {}, M[dim] = {};
+
+    //- f(j) for j = 0 .. n-1 with j a constant: every access to the columns has a constant
+    //  index, so that the compiler keeps them in registers (a loop left them in memory).
+    template <int n, class F>
+    MSPH_INLINE static void unrolled(F&& f) {
+        [&]<int... j>(std::integer_sequence<int, j...>) MSPH_INLINE { (f(std::integral_constant<int, j>{}), ...); }(
+            std::make_integer_sequence<int, n>{});
+    }
+
+    //- p_ab from x_ab = x_a - x_b, as momentVector().
+    MSPH_INLINE static Column moment(const Vector<dim>& x_ab, double invh) {
+        if constexpr (dim == 3) return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, -x_ab[2] * invh};
+        else return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, 0};
+    }
+    //- A += w p p^T
+    MSPH_INLINE void addMoments(double w, const Column& p) {
+        const Column wp = w * p;
+        unrolled<dim + 1>([&](auto j) MSPH_INLINE { A[j()] += wp * p[j()]; });
+    }
+    //- S += w p u^T, S = N or M
+    MSPH_INLINE static void addFlux(Column (&S)[dim], double w, const Column& p, const Vector<dim>& u) {
+        const Column wp = w * p;
+        unrolled<dim>([&](auto j) MSPH_INLINE { S[j()] += wp * u[j()]; });
+    }
+
+    SymmetricMoments<dim> moments() const {
+        SymmetricMoments<dim> S;
+        unrolled<dim + 1>([&](auto j) MSPH_INLINE {
+            unrolled<j() + 1>([&](auto i) MSPH_INLINE { S.v[SymmetricMoments<dim>::index(i(), j())] = A[j()][i()]; });
+        });
+        return S;
+    }
+    static Eigen::Matrix<double, dim + 1, dim> matrix(const Column (&S)[dim]) {
+        Eigen::Matrix<double, dim + 1, dim> X;
+        unrolled<dim>([&](auto j) MSPH_INLINE {
+            unrolled<dim + 1>([&](auto i) MSPH_INLINE { X(i(), j()) = S[j()][i()]; });
+        });
+        return X;
     }
 };
 

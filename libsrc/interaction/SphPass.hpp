@@ -358,9 +358,6 @@ private:
             }
             const Vector<dim> x_a = P.x[a], u_a = P.u[a];
             const double rho_a = P.rho[a], invh_a = invhOf<VarH>(a);
-            SymmetricMoments<dim> A;
-            Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero();
-            Eigen::Matrix<double, dim + 1, dim> M = Eigen::Matrix<double, dim + 1, dim>::Zero();
             Tensor<dim> gradU = Tensor<dim>::Zero();
 
             // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
@@ -377,6 +374,7 @@ private:
             };
 
             if constexpr (Corrected) {
+                MomentSums<dim> sums;
                 in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
                     const Vector<dim> x_ab = x_a - P.x[b];
                     const double r2 = x_ab.squaredNorm();
@@ -384,19 +382,19 @@ private:
                     if (r2 >= k.support2) return;
                     const double W = k.W(std::sqrt(r2) * k.invh), V_b = P.m[b] / P.rho[b];
                     const Vector<dim> u_ba = P.u[b] - u_a;
-                    const MomentVector<dim> p = momentVector<dim>(x_ab, invh_a);
-                    A.addOuter(V_b * W, p);
-                    if constexpr (Viscosity::needsStress) N.noalias() += (V_b * W) * p * u_ba.transpose();
-                    if (P.type[b] == fluid) M.noalias() += (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p * u_ba.transpose();
+                    const auto p = MomentSums<dim>::moment(x_ab, invh_a);
+                    sums.addMoments(V_b * W, p);
+                    if constexpr (Viscosity::needsStress) sums.addFlux(sums.N, V_b * W, p, u_ba);
+                    if (P.type[b] == fluid) sums.addFlux(sums.M, P.m[b] / (0.5 * (rho_a + P.rho[b])) * W, p, u_ba);
                 });
-                const bool ok = invertMoments<dim>(A, C_[a], s_.minReciprocalCondition);
+                const bool ok = invertMoments<dim>(sums.moments(), C_[a], s_.minReciprocalCondition);
                 corrected_[a] = ok;
                 fallbacks += !ok;
                 if constexpr (Viscosity::needsStress) {
-                    if (ok) gradU = (C_[a].full() * N).template bottomRows<dim>().transpose() * invh_a;
+                    if (ok) gradU = (C_[a].full() * MomentSums<dim>::matrix(sums.N)).template bottomRows<dim>().transpose() * invh_a;
                     else plainVelocityGradient();
                 }
-                Uc_[a] = u_a + s_.xsphEpsilon * (M.transpose() * C_[a].col0());
+                Uc_[a] = u_a + s_.xsphEpsilon * (MomentSums<dim>::matrix(sums.M).transpose() * C_[a].col0());
             } else {
                 plainVelocityGradient();
             }
