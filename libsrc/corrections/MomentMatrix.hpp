@@ -67,15 +67,16 @@ struct SymmetricMoments {
         }
         return y;
     }
-    //- Rows 1..d of C p (the corrected gradient's part).
-    MSPH_INLINE Vector<dim> timesTail(const MomentVector<dim>& p) const {
-        Vector<dim> y;
+    //- Rows 1..d of C p for p = [1, y] (the corrected gradient's part), from y alone: p is not
+    //  assembled (in memory it stalled the pair loop as it did the gather, MomentSums).
+    MSPH_INLINE Vector<dim> timesTail(const Vector<dim>& y) const {
+        Vector<dim> r;
         for (int i = 1; i < n; ++i) {
-            double s = 0;
-            for (int j = 0; j < n; ++j) s += (*this)(i, j) * p[j];
-            y[i - 1] = s;
+            double s = (*this)(i, 0);
+            for (int j = 1; j < n; ++j) s += (*this)(i, j) * y[j - 1];
+            r[i - 1] = s;
         }
-        return y;
+        return r;
     }
     //- The first column (= row): C e0.
     MomentVector<dim> col0() const { return v.template head<n>(); }

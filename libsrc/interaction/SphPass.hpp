@@ -412,7 +412,7 @@ private:
         if constexpr (Corrected) {
             if (corrected_[a]) {
                 const double invh = invhOf<VarH>(a);
-                return (W * invh) * C_[a].timesTail(momentVector<dim>(x_ab, invh));
+                return (W * invh) * C_[a].timesTail(Vector<dim>(-x_ab * invh));
             }
         }
         return plain();
