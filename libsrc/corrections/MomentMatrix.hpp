@@ -98,8 +98,8 @@ struct SymmetricMoments {
 //  that p and the 4 + 3 + 3 columns (3D) stay in registers: built through
 //  Eigen's fixed-size types, p was assembled in memory piece by piece and read
 //  back whole at every pair (a store-forwarding stall, 30% of the gather's
-//  samples). The same products and sums as an Eigen outer product, in the
-//  same order. In 2D the fourth lane is unused.
+//  samples). The same sums as Eigen's outer products to rounding (unit test
+//  CompletenessCorrection.RegisterSumsMatchEigen*). In 2D the fourth lane is unused.
 template <int dim>
 struct MomentSums {
     static_assert(dim == 2 || dim == 3);

@@ -305,3 +305,46 @@ void closedFormInverse() {
 
 TEST(CompletenessCorrection, ClosedFormInverseDecidesAsTheEigenvalues2D) { closedFormInverse<2>(); }
 TEST(CompletenessCorrection, ClosedFormInverseDecidesAsTheEigenvalues3D) { closedFormInverse<3>(); }
+
+namespace {
+
+//- The gather's register sums (MomentSums) against the same sums formed with Eigen's matrices:
+//  A = sum w p p^T, N = sum w p u^T, M = sum w' p u^T over random pairs, and momentVector's p.
+template <int dim>
+void momentSumsMatchEigen() {
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    MomentSums<dim> sums;
+    MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+    Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero(), M = N;
+    const double invh = 1 / 0.0125;
+    for (int pair = 0; pair < 60; ++pair) {
+        const Vector<dim> x_ab = 0.03 * Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
+        const Vector<dim> u_ba = Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
+        const double w = 1 + u(gen), w2 = 1 + u(gen);
+        const MomentVector<dim> p = momentVector<dim>(x_ab, invh);
+        const auto column = MomentSums<dim>::moment(x_ab, invh);
+        for (int i = 0; i <= dim; ++i) ASSERT_EQ(column[i], p[i]);
+        sums.addMoments(w, column);
+        sums.addFlux(sums.N, w, column, u_ba);
+        sums.addFlux(sums.M, w2, column, u_ba);
+        A += w * p * p.transpose();
+        N += w * p * u_ba.transpose();
+        M += w2 * p * u_ba.transpose();
+    }
+    EXPECT_LT((sums.moments().full() - A).norm(), 1e-13 * A.norm());
+    EXPECT_LT((MomentSums<dim>::matrix(sums.N) - N).norm(), 1e-13 * N.norm());
+    EXPECT_LT((MomentSums<dim>::matrix(sums.M) - M).norm(), 1e-13 * M.norm());
+    // the corrected gradient's rows from y alone: C [1, y] without assembling p
+    SymmetricMoments<dim> C;
+    C.setFull(A.inverse());
+    const Vector<dim> y = Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
+    MomentVector<dim> p;
+    p << 1, y;
+    EXPECT_LT((C.timesTail(y) - (C.full() * p).template tail<dim>()).norm(), 1e-13 * (C.full() * p).norm());
+}
+
+}  // namespace
+
+TEST(CompletenessCorrection, RegisterSumsMatchEigen2D) { momentSumsMatchEigen<2>(); }
+TEST(CompletenessCorrection, RegisterSumsMatchEigen3D) { momentSumsMatchEigen<3>(); }
