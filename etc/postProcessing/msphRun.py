@@ -50,6 +50,11 @@ def end_line(text):
     return (int(m.group(1)), int(m.group(2)), float(m.group(3)), float(m.group(4))) if m else None
 
 
+def smoothing_length(text):
+    """The run's smoothing length h [m], from msphFoam's "Particles:" line in its log."""
+    return float(re.search(r", h = ([0-9.e+-]+) m,", text).group(1))
+
+
 _COMPONENTS = {b"scalarField": 1, b"labelField": 1, b"vector2DField": 2, b"vectorField": 3}
 
 

@@ -160,7 +160,7 @@ def still_water_3d(method, root, short, extra="", turbulence="", end=None):
     if outcome != "ran":
         return r
     r["steps"], r["particles"], r["wall"], _ = msphRun.end_line(text)
-    h = float(re.search(r", h = ([0-9.e+-]+) m,", text).group(1))  # the run's smoothing length
+    h = msphRun.smoothing_length(text)
     noise = ce.read_columns(os.path.join(case, "postProcessing", "noise", "0", "deviation"))
     t = noise[:, 0]
     last = t >= 0.75 * t[-1]

@@ -70,7 +70,9 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     s_.boundaryContinuity = boundary_->integratesDensity();
     s_.wallBackstop = boundary_->backstop();
     pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
-    latticeWarning_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"));
+    latticeWarning_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"),
+                                     pressureForm(pass_->usesMomentMatrices(),
+                                                  schemes.getOrDefault<std::string>("momentumGradient", "consistent")));
 
     std::vector<double> pRead;
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);

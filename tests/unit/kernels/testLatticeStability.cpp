@@ -118,8 +118,58 @@ TEST(LatticeStability, BuiltInKernels) {
     EXPECT_LT(c2.growthRate(), c3.growthRate());
 }
 
+// The dynamical matrix (central differences of the force on one particle, each neighbour within
+// two supports displaced, the lattice's symmetries used) against the closed form for the plain
+// term, at wave vectors inside the zone, on its edge and at its corner.
+TEST(LatticeStability, DynamicalMatrixMatchesTheClosedForm) {
+    const KernelFunction<CubicSpline<3>, 3> cubic3;
+    const KernelFunction<WendlandC2<2>, 2> wendland2;
+    const double pi = std::numbers::pi;
+    for (const Vector<3>& k : {Vector<3>(pi, 0, 0), Vector<3>(0.8 * pi, 0.8 * pi, 0.6 * pi), Vector<3>(0.3, 1.1, 2.0)}) {
+        const Eigen::Matrix3d K = LatticeSums<3>(cubic3, 1.25).at(k).first;
+        EXPECT_LT((latticeStiffness<3>(cubic3, 1.25, PressureForm::plain, k) - K).norm(), 1e-6 * K.norm()) << k.transpose();
+    }
+    for (const Vector<2>& k : {Vector<2>(pi, pi), Vector<2>(0.4, 2.5)}) {
+        const Eigen::Matrix2d K = LatticeSums<2>(wendland2, 1.5).at(k).first;
+        EXPECT_LT((latticeStiffness<2>(wendland2, 1.5, PressureForm::plain, k) - K).norm(), 1e-6 * K.norm()) << k.transpose();
+    }
+    // the stabilised form is the mean of the conservative corrected one and the plain one
+    const Vector<3> k(0.8 * pi, 0.8 * pi, 0.6 * pi);
+    const Eigen::MatrixXd mean = 0.5 * (latticeStiffness<3>(cubic3, 1.25, PressureForm::correctedConservative, k) +
+                                        latticeStiffness<3>(cubic3, 1.25, PressureForm::plain, k));
+    EXPECT_LT((latticeStiffness<3>(cubic3, 1.25, PressureForm::correctedStabilised, k) - mean).norm(), 1e-6 * mean.norm());
+}
+
+// The corrected forms, against what the still-water runs found (README, Stability): in 2D with
+// the cubic spline mSPH-T-K's stabilised form holds the lattice at hdx 1.25 and not at 1.2 (the
+// tank at 1.2 moved at 6% of sqrt(g d) within 0.2 s), the conservative form at neither
+// (tutorials/stillWater2D: 17% by 1 s); the consistent form exerts no force at all. In 3D
+// Wendland C2 at hdx 1.4 (mSPH-T-K's slow growth) is unstable for the stabilised form, at 1.45
+// stable for it and for the plain term.
+TEST(LatticeStability, CorrectedForms) {
+    const KernelFunction<CubicSpline<2>, 2> cubic2;
+    const KernelFunction<WendlandC2<3>, 3> wendland3;
+    const LatticeStability s125 = latticeStability(cubic2, 2, 1.25, PressureForm::correctedStabilised);
+    const LatticeStability s120 = latticeStability(cubic2, 2, 1.2, PressureForm::correctedStabilised);
+    EXPECT_TRUE(s125.stable()) << s125.lambdaMin;
+    EXPECT_FALSE(s120.stable());
+    EXPECT_GT(s120.growthRate(), 0.2);
+    EXPECT_GT(latticeStability(cubic2, 2, 1.25, PressureForm::correctedConservative).growthRate(), 0.2);
+    EXPECT_GT(latticeStability(cubic2, 2, 1.2, PressureForm::correctedConservative).growthRate(), 0.2);
+    const LatticeStability consistent = latticeStability(cubic2, 2, 1.25, PressureForm::correctedConsistent);
+    EXPECT_TRUE(consistent.neutral);
+    EXPECT_FALSE(consistent.stable());
+    EXPECT_FALSE(latticeStability(wendland3, 3, 1.4, PressureForm::correctedStabilised).stable());
+    EXPECT_TRUE(latticeStability(wendland3, 3, 1.45, PressureForm::correctedStabilised).stable());
+    EXPECT_TRUE(latticeStability(wendland3, 3, 1.45).stable());
+    EXPECT_EQ(pressureForm(false, "stabilised"), PressureForm::plain);
+    EXPECT_EQ(pressureForm(true, "stabilised"), PressureForm::correctedStabilised);
+    EXPECT_EQ(pressureForm(true, "conservative"), PressureForm::correctedConservative);
+    EXPECT_EQ(pressureForm(true, "consistent"), PressureForm::correctedConsistent);
+}
+
 // The warning msphFoam prints: for the cubic spline in 3D without artificial viscosity, naming
-// stable choices; none with artificial viscosity or a stable kernel.
+// stable choices for the case's pressure form; none with artificial viscosity or a stable choice.
 TEST(LatticeStability, Warning) {
     std::string error;
     ASSERT_TRUE(loadLibrary("msphKernels", error)) << error;
@@ -128,4 +178,13 @@ TEST(LatticeStability, Warning) {
     EXPECT_NE(w.find("wendlandC2 with hdx 1.40"), std::string::npos) << w;
     EXPECT_EQ(latticeWarning("cubicSpline", 3, 1.25, "artificial"), "");
     EXPECT_EQ(latticeWarning("wendlandC2", 3, 1.4, "laminarSPS"), "");
+    // mSPH-T-K: the 2D tutorials' choice holds; hdx 1.2, stable for the plain term, does not
+    EXPECT_EQ(latticeWarning("cubicSpline", 2, 1.25, "laminarSPS", PressureForm::correctedStabilised), "");
+    const std::string k = latticeWarning("cubicSpline", 2, 1.2, "laminarSPS", PressureForm::correctedStabilised);
+    EXPECT_NE(k.find("corrected stabilised"), std::string::npos) << k;
+    EXPECT_NE(k.find("cubicSpline with hdx 1.25"), std::string::npos) << k;
+    const std::string k3 = latticeWarning("wendlandC2", 3, 1.4, "laminarSPS", PressureForm::correctedStabilised);
+    EXPECT_NE(k3.find("wendlandC2 with hdx 1.45"), std::string::npos) << k3;
+    EXPECT_NE(latticeWarning("cubicSpline", 2, 1.25, "laminar", PressureForm::correctedConsistent).find("no force"),
+              std::string::npos);
 }
