@@ -111,10 +111,8 @@ public:
         const double eps = 1e-5;
         std::vector<Vector<dim>> x = x_;
         std::vector<Moments> C(near_.size());
-        std::vector<bool> done(x_.size(), false);
         for (std::size_t j = 0; j < x_.size(); ++j) {
-            if (canonical[j] == x_.size() || canonical[j] != j || done[j]) continue;
-            done[j] = true;
+            if (canonical[j] != j) continue;  // beyond two supports, or another point's image
             Matrix D;
             for (int a = 0; a < dim; ++a) {
                 Vector<dim> F[2];
