@@ -355,7 +355,9 @@ std::string latticeWarning(const std::string& kernel, int dim, double hdx, const
                 break;
             }
     }
-    if (!choices.empty()) text += "\n  Stable in " + std::to_string(dim) + "D:" + choices + ".";
+    if (!choices.empty())
+        text += "\n  The lattice is stable in " + std::to_string(dim) + "D with" + choices +
+                " (the bulk only: walls and surface can still move the water).";
     return text;
 }
 
