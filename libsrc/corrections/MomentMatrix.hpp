@@ -119,14 +119,12 @@ struct MomentSums {
         if constexpr (dim == 3) return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, -x_ab[2] * invh};
         else return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, 0};
     }
-    //- A += w p p^T
-    MSPH_INLINE void addMoments(double w, const Column& p) {
-        const Column wp = w * p;
+    //- A += (w p) p^T, with wp = w p formed once by the caller for A and N
+    MSPH_INLINE void addMoments(const Column& wp, const Column& p) {
         unrolled<dim + 1>([&](auto j) MSPH_INLINE { A[j()] += wp * p[j()]; });
     }
-    //- S += w p u^T, S = N or M
-    MSPH_INLINE static void addFlux(Column (&S)[dim], double w, const Column& p, const Vector<dim>& u) {
-        const Column wp = w * p;
+    //- S += (w p) u^T, S = N or M
+    MSPH_INLINE static void addFlux(Column (&S)[dim], const Column& wp, const Vector<dim>& u) {
         unrolled<dim>([&](auto j) MSPH_INLINE { S[j()] += wp * u[j()]; });
     }
 

@@ -383,9 +383,10 @@ private:
                     const double W = k.W(std::sqrt(r2) * k.invh), V_b = P.m[b] / P.rho[b];
                     const Vector<dim> u_ba = P.u[b] - u_a;
                     const auto p = MomentSums<dim>::moment(x_ab, invh_a);
-                    sums.addMoments(V_b * W, p);
-                    if constexpr (Viscosity::needsStress) sums.addFlux(sums.N, V_b * W, p, u_ba);
-                    if (P.type[b] == fluid) sums.addFlux(sums.M, P.m[b] / (0.5 * (rho_a + P.rho[b])) * W, p, u_ba);
+                    const auto wp = (V_b * W) * p;
+                    sums.addMoments(wp, p);
+                    if constexpr (Viscosity::needsStress) sums.addFlux(sums.N, wp, u_ba);
+                    if (P.type[b] == fluid) sums.addFlux(sums.M, (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p, u_ba);
                 });
                 const bool ok = invertMoments<dim>(sums.moments(), C_[a], s_.minReciprocalCondition);
                 corrected_[a] = ok;

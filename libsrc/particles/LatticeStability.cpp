@@ -65,7 +65,13 @@ public:
         : kernel_(kernel), h_(hdx), R_(kernel.support() * hdx), form_(form) {
         // the patch: every lattice point within two supports of particle 0 (index 0), whose C_b
         // or displacement can change the force on 0
-        const int n = static_cast<int>(std::ceil(2 * R_)) + 1;
+        const int n = static_cast<int>(std::ceil(2 * R_)) + 1, side = 2 * n + 1;
+        std::vector<std::size_t> slot(static_cast<std::size_t>(std::pow(side, dim)), 0);  // grid cell -> patch index + 1
+        auto cell = [&](const Vector<dim>& x) {
+            std::size_t s = 0;
+            for (int d = dim - 1; d >= 0; --d) s = s * side + static_cast<std::size_t>(std::lround(x[d]) + n);
+            return s;
+        };
         std::array<int, 3> c{};
         const int nz = dim == 3 ? n : 0;
         x_.push_back(Vector<dim>::Zero());
@@ -76,6 +82,7 @@ public:
                     for (int d = 0; d < dim; ++d) x[d] = c[d];
                     if (x.squaredNorm() > 0 && x.norm() < 2 * R_ + 1) x_.push_back(x);
                 }
+        for (std::size_t j = 0; j < x_.size(); ++j) slot[cell(x_[j])] = j + 1;
         for (std::size_t b = 0; b < x_.size(); ++b)
             if (x_[b].norm() < R_) near_.push_back(b);
         // each near particle's neighbours in the patch, its moment matrix on the lattice and C
@@ -105,8 +112,7 @@ public:
                 c[d] = std::abs(x_[j][axis[d]]);
                 S[j](axis[d], d) = x_[j][axis[d]] < 0 ? -1 : 1;  // x_j = S c
             }
-            for (std::size_t m = 0; m < x_.size(); ++m)
-                if ((x_[m] - c).squaredNorm() < 1e-18) canonical[j] = m;
+            canonical[j] = slot[cell(c)] - 1;  // c is in the patch: |c| = |x_j|
         }
         const double eps = 1e-5;
         std::vector<Vector<dim>> x = x_;
@@ -136,10 +142,15 @@ public:
             }
             Dc[j] = D;
         }
+        // j and -j (an image of j: D_0(-j) = D_0j) enter K with the same cos(k . x_j): one of each pair,
+        // counted twice
         for (std::size_t j = 0; j < x_.size(); ++j) {
             if (canonical[j] == x_.size()) continue;
+            int d = 0;
+            while (d < dim - 1 && x_[j][d] == 0) ++d;
+            if (x_[j][d] < 0) continue;
             xj_.push_back(x_[j]);
-            D_.push_back(S[j] * Dc[canonical[j]] * S[j].transpose());
+            D_.push_back((j == 0 ? 1.0 : 2.0) * S[j] * Dc[canonical[j]] * S[j].transpose());
         }
     }
 
@@ -204,8 +215,8 @@ private:
     std::vector<std::size_t> near_;                    // the patch's points within R of 0, 0 first
     std::vector<std::vector<std::size_t>> neighbours_; // each near point's neighbours in the patch
     std::vector<Moments> A0_, C0_;                     // their moment matrices and inverses on the lattice
-    std::vector<Vector<dim>> xj_;                      // the points j of D_0j
-    std::vector<Matrix> D_;
+    std::vector<Vector<dim>> xj_;                      // the points j of D_0j, one of j and -j
+    std::vector<Matrix> D_;                            // D_0j (+ D_0(-j))
 };
 
 //- The lowest real part of the eigenvalues of (rho0 c0^2 / 2 p0) g_m g_c^T + K, and the fastest growth.
@@ -318,23 +329,23 @@ std::string latticeWarning(const std::string& kernel, int dim, double hdx, const
     const LatticeStability s = latticeStability(*(*f)(dim), dim, hdx, form);
     if (s.stable()) return "";
     char head[640];
-    if (s.neutral)
+    if (s.neutral) {
         std::snprintf(head, sizeof head,
                       "Warning: momentumGradient consistent with the kernel correction (system/msphSchemes): a "
                       "particle's own pressure exerts no force in this form, so nothing holds the particles' "
                       "lattice at rest under pressure p, and the %s model does not damp it: water at rest "
                       "disorders and moves (README, Stability).",
                       viscosityModel.c_str());
-    else
-        std::snprintf(head, sizeof head,
-                      "Warning: kernel %s with hdx %g (system/msphSchemes): with %s pressure force a %s lattice of "
-                      "particles at rest under pressure p is unstable (lattice analysis: growth rate %.2g "
-                      "sqrt(p/rho0)/dx), and the %s model does not damp it: water at rest rearranges and moves "
-                      "(README, Stability).",
-                      kernel.c_str(), hdx, formName(form), dim == 3 ? "cubic" : "square", s.growthRate(),
-                      viscosityModel.c_str());
+        return head;
+    }
+    std::snprintf(head, sizeof head,
+                  "Warning: kernel %s with hdx %g (system/msphSchemes): with %s pressure force a %s lattice of "
+                  "particles at rest under pressure p is unstable (lattice analysis: growth rate %.2g "
+                  "sqrt(p/rho0)/dx), and the %s model does not damp it: water at rest rearranges and moves "
+                  "(README, Stability).",
+                  kernel.c_str(), hdx, formName(form), dim == 3 ? "cubic" : "square", s.growthRate(),
+                  viscosityModel.c_str());
     std::string text = head;
-    if (s.neutral) return text;
     // the stable hdx nearest to the case's (the lower of two as near), for each registered kernel, in steps
     // of 0.05 over [1, 2]: the candidates in order of distance, the first stable one taken
     std::vector<double> candidates;

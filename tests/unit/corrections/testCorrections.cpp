@@ -325,9 +325,9 @@ void momentSumsMatchEigen() {
         const MomentVector<dim> p = momentVector<dim>(x_ab, invh);
         const auto column = MomentSums<dim>::moment(x_ab, invh);
         for (int i = 0; i <= dim; ++i) ASSERT_EQ(column[i], p[i]);
-        sums.addMoments(w, column);
-        sums.addFlux(sums.N, w, column, u_ba);
-        sums.addFlux(sums.M, w2, column, u_ba);
+        sums.addMoments(w * column, column);
+        sums.addFlux(sums.N, w * column, u_ba);
+        sums.addFlux(sums.M, w2 * column, u_ba);
         A += w * p * p.transpose();
         N += w * p * u_ba.transpose();
         M += w2 * p * u_ba.transpose();
