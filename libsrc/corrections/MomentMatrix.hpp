@@ -18,8 +18,11 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
+#include <vector>
 
 namespace msph {
 
@@ -68,7 +71,7 @@ struct SymmetricMoments {
         return y;
     }
     //- Rows 1..d of C p for p = [1, y] (the corrected gradient's part), from y alone: p is not
-    //  assembled (in memory it stalled the pair loop as it did the gather, MomentSums).
+    //  assembled (in memory it stalled the pair loop: a store-forwarding stall).
     MSPH_INLINE Vector<dim> timesTail(const Vector<dim>& y) const {
         Vector<dim> r;
         for (int i = 1; i < n; ++i) {
@@ -94,54 +97,104 @@ struct SymmetricMoments {
 
 //- The correction gather's sums for one particle a, over its neighbours b:
 //    A_a = sum w_b p p^T,  N_a = sum w_b p u_ba^T,  M_a = sum w'_b p u_ba^T
-//  held as columns of four doubles (GCC's vector extension, also Clang's), so
-//  that p and the 4 + 3 + 3 columns (3D) stay in registers: built through
-//  Eigen's fixed-size types, p was assembled in memory piece by piece and read
-//  back whole at every pair (a store-forwarding stall, 30% of the gather's
-//  samples). The same sums as Eigen's outer products to rounding (unit test
-//  CompletenessCorrection.RegisterSumsMatchEigen*). In 2D the fourth lane is unused.
+//  with p = [1, y], laid out across the neighbours: the caller writes, per
+//  neighbour k, the weights w and w', y and u_ba into the blocks of eight
+//  (resize(), w(), y(), ...; the tail of the last block is zeroed by pad()),
+//  and the sums run over blocks with eight neighbours in each vector (GCC's
+//  vector extension, also Clang's; AVX-512 holds a block in one register).
+//  Every sum's accumulator is touched at a constant index only, so that they
+//  stay in registers; the kernel evaluation before them vectorises over the
+//  neighbours the same way (SphPass::gather). The same sums as Eigen's outer
+//  products to rounding (unit test CompletenessCorrection.BlockSumsMatchEigen*).
 template <int dim>
-struct MomentSums {
+struct NeighbourhoodSums {
     static_assert(dim == 2 || dim == 3);
-    using Column = double __attribute__((vector_size(4 * sizeof(double))));
-    Column A[dim + 1] = {}, N[dim] = {}, M[dim] = {};
+    static constexpr int lanes = 8, n = dim + 1;
+    using Block = double __attribute__((vector_size(lanes * sizeof(double))));
 
-    //- f(j) for j = 0 .. n-1 with j a constant: every access to the columns has a constant
-    //  index, so that the compiler keeps them in registers (a loop left them in memory).
-    template <int n, class F>
+    //- Room for k neighbours (blocks of eight); the contents are the caller's to write.
+    void resize(std::size_t k) {
+        count_ = k;
+        const std::size_t blocks = (k + lanes - 1) / lanes;
+        for (auto* v : arrays()) v->resize(blocks);
+    }
+    std::size_t size() const { return count_; }
+    double* w() { return data(w_); }
+    double* wm() { return data(wm_); }
+    double* y(int d) { return data(y_[d]); }
+    double* u(int d) { return data(u_[d]); }
+    //- Zero the last block beyond size(): those lanes add nothing.
+    void pad() {
+        const std::size_t end = (count_ + lanes - 1) / lanes * lanes;
+        for (auto* v : arrays())
+            for (std::size_t k = count_; k < end; ++k) data(*v)[k] = 0;
+    }
+
+    //- f(j) for j = 0 .. m-1 with j a constant.
+    template <int m, class F>
     MSPH_INLINE static void unrolled(F&& f) {
         [&]<int... j>(std::integer_sequence<int, j...>) MSPH_INLINE { (f(std::integral_constant<int, j>{}), ...); }(
-            std::make_integer_sequence<int, n>{});
+            std::make_integer_sequence<int, m>{});
     }
 
-    //- p_ab from x_ab = x_a - x_b, as momentVector().
-    MSPH_INLINE static Column moment(const Vector<dim>& x_ab, double invh) {
-        if constexpr (dim == 3) return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, -x_ab[2] * invh};
-        else return Column{1, -x_ab[0] * invh, -x_ab[1] * invh, 0};
-    }
-    //- A += (w p) p^T, with wp = w p formed once by the caller for A and N
-    MSPH_INLINE void addMoments(const Column& wp, const Column& p) {
-        unrolled<dim + 1>([&](auto j) MSPH_INLINE { A[j()] += wp * p[j()]; });
-    }
-    //- S += (w p) u^T, S = N or M
-    MSPH_INLINE static void addFlux(Column (&S)[dim], const Column& wp, const Vector<dim>& u) {
-        unrolled<dim>([&](auto j) MSPH_INLINE { S[j()] += wp * u[j()]; });
-    }
-
+    //- A_a, as its upper triangle.
     SymmetricMoments<dim> moments() const {
-        SymmetricMoments<dim> S;
-        unrolled<dim + 1>([&](auto j) MSPH_INLINE {
-            unrolled<j() + 1>([&](auto i) MSPH_INLINE { S.v[SymmetricMoments<dim>::index(i(), j())] = A[j()][i()]; });
-        });
-        return S;
+        constexpr int size = SymmetricMoments<dim>::size;
+        Block S[size] = {};
+        for (std::size_t k = 0; k < w_.size(); ++k) {
+            Block p[n];
+            p[0] = w_[k];  // row 0 carries w: S(0, j) = sum w p_j, S(i, j) = sum (w y_i) y_j
+            unrolled<dim>([&](auto d) MSPH_INLINE { p[d() + 1] = y_[d()][k]; });
+            unrolled<n>([&](auto i) MSPH_INLINE {
+                const Block wp = i() == 0 ? p[0] : p[0] * p[i()];
+                unrolled<n - i()>([&](auto jj) MSPH_INLINE {
+                    constexpr int j = i() + jj();
+                    S[SymmetricMoments<dim>::index(i(), j)] += j == 0 ? wp : wp * p[j];
+                });
+            });
+        }
+        SymmetricMoments<dim> A;
+        unrolled<size>([&](auto i) MSPH_INLINE { A.v[i()] = sum(S[i()]); });
+        return A;
     }
-    static Eigen::Matrix<double, dim + 1, dim> matrix(const Column (&S)[dim]) {
-        Eigen::Matrix<double, dim + 1, dim> X;
-        unrolled<dim>([&](auto j) MSPH_INLINE {
-            unrolled<dim + 1>([&](auto i) MSPH_INLINE { X(i(), j()) = S[j()][i()]; });
-        });
+    //- N_a (weights w) or M_a (weights w'): sum weight p u^T, (d+1) x d.
+    Eigen::Matrix<double, n, dim> flux(bool primed) const {
+        const std::vector<Block>& weight = primed ? wm_ : w_;
+        Block S[n][dim] = {};
+        for (std::size_t k = 0; k < weight.size(); ++k) {
+            Block wp[n];
+            wp[0] = weight[k];
+            unrolled<dim>([&](auto d) MSPH_INLINE { wp[d() + 1] = wp[0] * y_[d()][k]; });
+            unrolled<dim>([&](auto j) MSPH_INLINE {
+                const Block u = u_[j()][k];
+                unrolled<n>([&](auto i) MSPH_INLINE { S[i()][j()] += wp[i()] * u; });
+            });
+        }
+        Eigen::Matrix<double, n, dim> X;
+        unrolled<n>([&](auto i) MSPH_INLINE { unrolled<dim>([&](auto j) MSPH_INLINE { X(i(), j()) = sum(S[i()][j()]); }); });
         return X;
     }
+
+private:
+    static double sum(const Block& b) {
+        double s = 0;
+        for (int l = 0; l < lanes; ++l) s += b[l];
+        return s;
+    }
+    static double* data(std::vector<Block>& v) { return reinterpret_cast<double*>(v.data()); }
+    std::array<std::vector<Block>*, 2 + 2 * dim> arrays() {
+        std::array<std::vector<Block>*, 2 + 2 * dim> a;
+        a[0] = &w_;
+        a[1] = &wm_;
+        for (int d = 0; d < dim; ++d) {
+            a[2 + d] = &y_[d];
+            a[2 + dim + d] = &u_[d];
+        }
+        return a;
+    }
+
+    std::size_t count_ = 0;
+    std::vector<Block> w_, wm_, y_[dim], u_[dim];
 };
 
 //- Whether the reciprocal condition number lambda_min / lambda_max of the

@@ -5,3 +5,6 @@
 msph_library(msphInteraction
   SOURCES InteractionPass.cpp Passes2D.cpp Passes3D.cpp
   LINK msphParticles msphTurbulence OpenMP::OpenMP_CXX)
+# sqrt without errno (the pass never reads it): GCC will not vectorise a loop
+# that calls std::sqrt otherwise (the correction gather's kernel loop, SphPass.hpp).
+target_compile_options(msphInteraction PRIVATE -fno-math-errno)

@@ -346,61 +346,100 @@ private:
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
         double maxNu_t = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks) reduction(max : maxNu_t)
-        for (std::size_t a = 0; a < n; ++a) {
-            if (P.type[a] != fluid) {
-                if constexpr (Viscosity::needsStress) T_[a].setZero();
+#pragma omp parallel reduction(+ : fallbacks) reduction(max : maxNu_t)
+        {
+            // one particle's neighbours and their sums, per thread (Corrected only)
+            std::vector<std::uint32_t> listed;
+            std::vector<double> fluidB;  // 1 for a fluid neighbour (a byte array does not vectorise)
+            NeighbourhoodSums<dim> hood;
+#pragma omp for schedule(static)
+            for (std::size_t a = 0; a < n; ++a) {
+                if (P.type[a] != fluid) {
+                    if constexpr (Viscosity::needsStress) T_[a].setZero();
+                    if constexpr (Corrected) {
+                        corrected_[a] = 0;
+                        Uc_[a] = P.u[a];
+                    }
+                    continue;
+                }
+                const Vector<dim> x_a = P.x[a], u_a = P.u[a];
+                const double rho_a = P.rho[a], invh_a = invhOf<VarH>(a);
+                Tensor<dim> gradU = Tensor<dim>::Zero();
+
+                // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
+                // (without the correction, or where it falls back).
+                auto plainVelocityGradient = [&] {
+                    in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
+                        const Vector<dim> x_ab = x_a - P.x[b];
+                        const double r2 = x_ab.squaredNorm();
+                        const auto k = kernelFor<VarH>(a, b, k0);
+                        if (r2 >= k.support2 || b == a) return;
+                        const double r = std::sqrt(r2);
+                        gradU.noalias() += (P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r) * (P.u[b] - u_a) * x_ab.transpose();
+                    });
+                };
+
                 if constexpr (Corrected) {
-                    corrected_[a] = 0;
-                    Uc_[a] = P.u[a];
+                    listed.clear();
+                    fluidB.clear();
+                    in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
+                        listed.push_back(static_cast<std::uint32_t>(b));
+                        fluidB.push_back(P.type[b] == fluid);
+                    });
+                    const std::size_t count = listed.size();
+                    hood.resize(count);
+                    // per neighbour, vectorised over them: W beyond the support is 0 (the kernels
+                    // are written with (.)_+), so the skin's candidates need no test
+                    double* __restrict w = hood.w();
+                    double* __restrict wm = hood.wm();
+                    double* __restrict y[dim];
+                    double* __restrict du[dim];
+                    for (int d = 0; d < dim; ++d) {
+                        y[d] = hood.y(d);
+                        du[d] = hood.u(d);
+                    }
+                    const std::uint32_t* __restrict idx = listed.data();
+                    const double* X = P.x.data()->data();
+                    const double* U = P.u.data()->data();
+                    const double* m = P.m.data();
+                    const double* rho = P.rho.data();
+                    const double* isFluid = fluidB.data();
+                    const double norm0 = k0.norm, invh0 = k0.invh;
+#pragma omp simd
+                    for (std::size_t k = 0; k < count; ++k) {
+                        const std::size_t b = idx[k];
+                        double r2 = 0;
+                        for (int d = 0; d < dim; ++d) {
+                            const double x_ab = x_a[d] - X[dim * b + d];
+                            r2 += x_ab * x_ab;
+                            y[d][k] = -x_ab * invh_a;
+                            du[d][k] = U[dim * b + d] - u_a[d];
+                        }
+                        double W;  // k0 is read as two numbers: a copy of it per lane does not vectorise
+                        if constexpr (VarH) {
+                            const KernelAt<Kernel, dim> kk(0.5 * (h_[a] + h_[b]));
+                            W = kk.W(std::sqrt(r2) * kk.invh);
+                        } else {
+                            W = norm0 * Kernel::f(std::sqrt(r2) * invh0);
+                        }
+                        w[k] = m[b] / rho[b] * W;
+                        wm[k] = isFluid[k] * (m[b] / (0.5 * (rho_a + rho[b])) * W);
+                    }
+                    hood.pad();
+                    const bool ok = invertMoments<dim>(hood.moments(), C_[a], s_.minReciprocalCondition);
+                    corrected_[a] = ok;
+                    fallbacks += !ok;
+                    if constexpr (Viscosity::needsStress) {
+                        if (ok) gradU = (C_[a].full() * hood.flux(false)).template bottomRows<dim>().transpose() * invh_a;
+                        else plainVelocityGradient();
+                    }
+                    Uc_[a] = u_a + s_.xsphEpsilon * (hood.flux(true).transpose() * C_[a].col0());
+                } else {
+                    plainVelocityGradient();
                 }
-                continue;
-            }
-            const Vector<dim> x_a = P.x[a], u_a = P.u[a];
-            const double rho_a = P.rho[a], invh_a = invhOf<VarH>(a);
-            Tensor<dim> gradU = Tensor<dim>::Zero();
-
-            // grad u_a = sum V_b u_ba (x) grad_a W_ab with the plain gradient
-            // (without the correction, or where it falls back).
-            auto plainVelocityGradient = [&] {
-                in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
-                    const Vector<dim> x_ab = x_a - P.x[b];
-                    const double r2 = x_ab.squaredNorm();
-                    const auto k = kernelFor<VarH>(a, b, k0);
-                    if (r2 >= k.support2 || b == a) return;
-                    const double r = std::sqrt(r2);
-                    gradU.noalias() += (P.m[b] / P.rho[b] * k.dWdr(r * k.invh) / r) * (P.u[b] - u_a) * x_ab.transpose();
-                });
-            };
-
-            if constexpr (Corrected) {
-                MomentSums<dim> sums;
-                in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
-                    const Vector<dim> x_ab = x_a - P.x[b];
-                    const double r2 = x_ab.squaredNorm();
-                    const auto k = kernelFor<VarH>(a, b, k0);
-                    if (r2 >= k.support2) return;
-                    const double W = k.W(std::sqrt(r2) * k.invh), V_b = P.m[b] / P.rho[b];
-                    const Vector<dim> u_ba = P.u[b] - u_a;
-                    const auto p = MomentSums<dim>::moment(x_ab, invh_a);
-                    const auto wp = (V_b * W) * p;
-                    sums.addMoments(wp, p);
-                    if constexpr (Viscosity::needsStress) sums.addFlux(sums.N, wp, u_ba);
-                    if (P.type[b] == fluid) sums.addFlux(sums.M, (P.m[b] / (0.5 * (rho_a + P.rho[b])) * W) * p, u_ba);
-                });
-                const bool ok = invertMoments<dim>(sums.moments(), C_[a], s_.minReciprocalCondition);
-                corrected_[a] = ok;
-                fallbacks += !ok;
                 if constexpr (Viscosity::needsStress) {
-                    if (ok) gradU = (C_[a].full() * MomentSums<dim>::matrix(sums.N)).template bottomRows<dim>().transpose() * invh_a;
-                    else plainVelocityGradient();
+                    setStress(a, gradU, rho_a, maxNu_t);
                 }
-                Uc_[a] = u_a + s_.xsphEpsilon * (MomentSums<dim>::matrix(sums.M).transpose() * C_[a].col0());
-            } else {
-                plainVelocityGradient();
-            }
-            if constexpr (Viscosity::needsStress) {
-                setStress(a, gradU, rho_a, maxNu_t);
             }
         }
         out.fallbacks = fallbacks;

@@ -308,34 +308,43 @@ TEST(CompletenessCorrection, ClosedFormInverseDecidesAsTheEigenvalues3D) { close
 
 namespace {
 
-//- The gather's register sums (MomentSums) against the same sums formed with Eigen's matrices:
-//  A = sum w p p^T, N = sum w p u^T, M = sum w' p u^T over random pairs, and momentVector's p.
+//- The gather's block sums (NeighbourhoodSums) against the same sums formed with Eigen's matrices:
+//  A = sum w p p^T, N = sum w p u^T, M = sum w' p u^T over random neighbours, p = momentVector's,
+//  for counts that fill no block, some blocks exactly and some in part (the padding must add nothing).
 template <int dim>
-void momentSumsMatchEigen() {
+void blockSumsMatchEigen() {
     std::mt19937 gen(5);
     std::uniform_real_distribution<double> u(-1, 1);
-    MomentSums<dim> sums;
-    MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
-    Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero(), M = N;
+    NeighbourhoodSums<dim> hood;
     const double invh = 1 / 0.0125;
-    for (int pair = 0; pair < 60; ++pair) {
-        const Vector<dim> x_ab = 0.03 * Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
-        const Vector<dim> u_ba = Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
-        const double w = 1 + u(gen), w2 = 1 + u(gen);
-        const MomentVector<dim> p = momentVector<dim>(x_ab, invh);
-        const auto column = MomentSums<dim>::moment(x_ab, invh);
-        for (int i = 0; i <= dim; ++i) ASSERT_EQ(column[i], p[i]);
-        sums.addMoments(w * column, column);
-        sums.addFlux(sums.N, w * column, u_ba);
-        sums.addFlux(sums.M, w2 * column, u_ba);
-        A += w * p * p.transpose();
-        N += w * p * u_ba.transpose();
-        M += w2 * p * u_ba.transpose();
+    for (const int count : {3, 60, 16, 1, 61}) {  // larger, then smaller: stale lanes must not leak in
+        MomentMatrix<dim> A = MomentMatrix<dim>::Zero();
+        Eigen::Matrix<double, dim + 1, dim> N = Eigen::Matrix<double, dim + 1, dim>::Zero(), M = N;
+        hood.resize(count);
+        ASSERT_EQ(hood.size(), static_cast<std::size_t>(count));
+        for (int k = 0; k < count; ++k) {
+            const Vector<dim> x_ab = 0.03 * Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
+            const Vector<dim> u_ba = Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
+            const double w = 1 + u(gen), w2 = 1 + u(gen);
+            const MomentVector<dim> p = momentVector<dim>(x_ab, invh);
+            hood.w()[k] = w;
+            hood.wm()[k] = w2;
+            for (int d = 0; d < dim; ++d) {
+                hood.y(d)[k] = p[d + 1];
+                hood.u(d)[k] = u_ba[d];
+            }
+            A += w * p * p.transpose();
+            N += w * p * u_ba.transpose();
+            M += w2 * p * u_ba.transpose();
+        }
+        // the lanes beyond count hold the last, larger fill's values until pad()
+        hood.pad();
+        EXPECT_LT((hood.moments().full() - A).norm(), 1e-13 * A.norm()) << count;
+        EXPECT_LT((hood.flux(false) - N).norm(), 1e-13 * N.norm()) << count;
+        EXPECT_LT((hood.flux(true) - M).norm(), 1e-13 * M.norm()) << count;
     }
-    EXPECT_LT((sums.moments().full() - A).norm(), 1e-13 * A.norm());
-    EXPECT_LT((MomentSums<dim>::matrix(sums.N) - N).norm(), 1e-13 * N.norm());
-    EXPECT_LT((MomentSums<dim>::matrix(sums.M) - M).norm(), 1e-13 * M.norm());
     // the corrected gradient's rows from y alone: C [1, y] without assembling p
+    MomentMatrix<dim> A = MomentMatrix<dim>::Identity() + 0.1 * MomentMatrix<dim>::Ones();
     SymmetricMoments<dim> C;
     C.setFull(A.inverse());
     const Vector<dim> y = Vector<dim>::NullaryExpr([&](Eigen::Index) { return u(gen); });
@@ -346,5 +355,5 @@ void momentSumsMatchEigen() {
 
 }  // namespace
 
-TEST(CompletenessCorrection, RegisterSumsMatchEigen2D) { momentSumsMatchEigen<2>(); }
-TEST(CompletenessCorrection, RegisterSumsMatchEigen3D) { momentSumsMatchEigen<3>(); }
+TEST(CompletenessCorrection, BlockSumsMatchEigen2D) { blockSumsMatchEigen<2>(); }
+TEST(CompletenessCorrection, BlockSumsMatchEigen3D) { blockSumsMatchEigen<3>(); }
