@@ -215,10 +215,6 @@ private:
             sigma_[a] = 0;
             if constexpr (!Corrected) xsph_[a].setZero();
         }
-        auto stress = [&](std::size_t a) -> const Tensor<dim>* {
-            if constexpr (Viscosity::needsStress) return &T_[a];
-            else return &zero;
-        };
         in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
             // a receives continuity (and sigma) if fluid or where boundaries integrate it, momentum if fluid
             const bool fluidA = P.type[a] == fluid, ratesA = fluidA || boundaryContinuity;
@@ -226,17 +222,26 @@ private:
             const double m_a = P.m[a], rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], Prho_a = pByRho2_[a];
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
+            // the owner's C_a and T_a held here: read through the arrays, they were read again at
+            // every pair (the stores to b's rates might alias them, for all the compiler knows)
+            const Tensor<dim> T_a = stressOf(a);
+            Tensor<dim> T_ab = zero;  // T_a + T_b, formed once per pair for both sides
+            [[maybe_unused]] SymmetricMoments<dim> C_a;
+            [[maybe_unused]] bool correctedA = false;
             if constexpr (Corrected) {
+                correctedA = fluidA && corrected_[a];
+                if (correctedA) C_a = C_[a];
                 // the self term: u_aa = 0 and the conservative forms cancel; the consistent pressure
                 // and the SPS stress remain
-                if (fluidA && corrected_[a]) {
+                if (correctedA) {
                     const auto k = kernelFor<VarH>(a, a, k0);
-                    const Vector<dim> G_aa = gradient<VarH>(a, Vector<dim>::Zero(), k.W(0), [] { return Vector<dim>::Zero(); });
+                    const Vector<dim> G_aa = (k.W(0) * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>::Zero());
                     if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
+                    if constexpr (Viscosity::needsStress) T_ab = 2 * T_a;
                     acc += viscosity_.acceleration(PairTerms<dim>{m_a, c_a, c_a, 1 / (2 * rho_a),
                                                                   1 / eta2For<VarH>(k), k.h,
                                                                   Vector<dim>::Zero(), Vector<dim>::Zero(), G_aa,
-                                                                  stress(a), stress(a)});
+                                                                  &T_ab});
                 }
             }
             in.neighbours.forEachUpper(a, [&](std::size_t b) MSPH_INLINE {
@@ -261,9 +266,13 @@ private:
                     }
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 const bool viscous = !freeSlip || (fluidA && fluidB);  // free-slip walls exert no viscous force
+                if constexpr (Viscosity::needsStress)
+                    if (viscous) T_ab = T_a + T_[b];
                 if constexpr (Corrected) {
                     const double W = k.W(q);
-                    const Vector<dim> G_ab = fluidA ? gradient<VarH>(a, x_ab, W, [&] { return plain; }) : plain;
+                    const Vector<dim> G_ab =
+                        correctedA ? Vector<dim>((W * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>(-x_ab * invhOf<VarH>(a))))
+                                   : plain;
                     const Vector<dim> G_ba = fluidB ? gradient<VarH>(b, -x_ab, W, [&] { return Vector<dim>(-plain); })
                                                     : Vector<dim>(-plain);
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
@@ -282,10 +291,10 @@ private:
                     if (viscous) {
                         if (fluidA)
                             acc += viscosity_.acceleration(
-                                PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, stress(a), stress(b)});
+                                PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, &T_ab});
                         if (fluidB)
                             out.dudt[b] += viscosity_.acceleration(PairTerms<dim>{
-                                m_a, in.c[b], c_a, invRhoSum, invR2eta2, k.h, -x_ab, -u_ab, G_ba, stress(b), stress(a)});
+                                m_a, in.c[b], c_a, invRhoSum, invR2eta2, k.h, -x_ab, -u_ab, G_ba, &T_ab});
                     }
                 } else {
                     const double uG = u_ab.dot(plain);
@@ -296,7 +305,7 @@ private:
                     Vector<dim> S = -pressure * plain;
                     if (viscous)
                         S += viscosity_.acceleration(
-                            PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, stress(a), stress(b)});
+                            PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, &T_ab});
                     if (fluidA) addScaled(acc, m_b, S);
                     if (fluidB) addScaled(out.dudt[b], -m_a, S);
                     if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
@@ -530,15 +539,11 @@ private:
                     acc += (c02 * (q2 * q2 - q2) / r2) * x_ab;
                 }
                 if (freeSlip && P.type[b] != fluid) return;  // walls exert no viscous force
-                const Tensor<dim>* T_b = &zero;
-                const Tensor<dim>* T_a = &zero;
-                if constexpr (Viscosity::needsStress) {
-                    T_a = &T_[a];
-                    T_b = &T_[b];
-                }
+                Tensor<dim> T_ab = zero;
+                if constexpr (Viscosity::needsStress) T_ab = T_[a] + T_[b];
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 acc += viscosity_.acceleration(
-                    PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, T_a, T_b});
+                    PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, &T_ab});
                 if constexpr (!Corrected)  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
                     if (P.type[b] == fluid) xsph -= (2 * m_b * invRhoSum * W) * (P.u[a] - P.u[b]);
             });
@@ -558,6 +563,12 @@ private:
         }
         out.limits.dtCFL = dtCFL;
         out.limits.maxForce = maxForce;
+    }
+
+    //- T_a, the SPS stress tau_a / rho_a^2 (zero for models without it).
+    Tensor<dim> stressOf(std::size_t a) const {
+        if constexpr (Viscosity::needsStress) return T_[a];
+        else return Tensor<dim>::Zero();
     }
 
     //- The velocity continuity and momentum use: U with the correction.

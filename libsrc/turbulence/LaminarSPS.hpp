@@ -55,7 +55,7 @@ struct LaminarSPS {
 
     template <int dim>
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
-        return laminar.acceleration(t) + t.m_b * ((*t.T_a + *t.T_b) * t.G_ab);  // the pass's T_a = (tau/rho)_a / rho_a
+        return laminar.acceleration(t) + t.m_b * (*t.T * t.G_ab);  // the pass's T = (tau/rho)_a / rho_a + (tau/rho)_b / rho_b
     }
 };
 

@@ -17,8 +17,7 @@ struct PairTerms {
     double h;
     Vector<dim> x_ab, u_ab;     // u: the velocity the method uses (U in mSPH-T-K)
     Vector<dim> G_ab;           // grad_a W_ab, or its corrected form
-    const Tensor<dim>* T_a;     // SPS stress tau_a / rho_a^2 (only for models with stress)
-    const Tensor<dim>* T_b;
+    const Tensor<dim>* T;       // T_a + T_b, the SPS stresses tau / rho^2 of both (only for models with stress)
 };
 // Reciprocals are taken once per pair (or per particle) by the pass: a
 // division costs several multiplications, and every model needs the same ones.
