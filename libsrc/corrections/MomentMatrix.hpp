@@ -215,18 +215,19 @@ inline bool wellConditioned(const MomentMatrix<dim>& A, double minRcond) {
 //  where it is certain: with Frobenius norms, r_F = 1 / (|A|_F |C|_F) bounds
 //  the reciprocal condition number r = 1 / (|A|_2 |C|_2) as r_F <= r <= n r_F
 //  (|M|_2 <= |M|_F <= sqrt(n) |M|_2), so r_F >= minRcond corrects and
-//  n r_F < minRcond falls back; only in between do the eigenvalues decide.
+//  n r_F < minRcond falls back (compared squared); only in between do the eigenvalues decide.
 template <int dim>
 inline bool invertMoments(const SymmetricMoments<dim>& A, SymmetricMoments<dim>& C, double minRcond) {
     constexpr int n = dim + 1;
     const MomentMatrix<dim> Af = A.full();
     const double det = Af.determinant();
     const MomentMatrix<dim> inv = Af.inverse();  // adjugate / det: finite wherever det != 0
-    const double rF = 1 / (Af.norm() * inv.norm());
-    const bool bounded = det > 0 && std::isfinite(rF);
+    const double rF2 = 1 / (Af.squaredNorm() * inv.squaredNorm());  // r_F^2: no square roots
+    const bool bounded = det > 0 && std::isfinite(rF2);
+    const double min2 = minRcond * minRcond;
     bool ok;
-    if (bounded && rF >= minRcond) ok = true;
-    else if (bounded && n * rF < minRcond) ok = false;
+    if (bounded && rF2 >= min2) ok = true;
+    else if (bounded && n * n * rF2 < min2) ok = false;
     else ok = wellConditioned<dim>(Af, minRcond) && det > 0;
     if (ok) {
         C.setFull(inv);

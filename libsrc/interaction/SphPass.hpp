@@ -397,6 +397,11 @@ private:
                     });
                     const std::size_t count = listed.size();
                     hood.resize(count);
+                    // whole blocks: the last one's spare lanes evaluate a itself and pad() then zeroes
+                    // them, so that the loop has no scalar remainder (2D lists are about 25 long)
+                    const std::size_t lanes = NeighbourhoodSums<dim>::lanes, padded = (count + lanes - 1) / lanes * lanes;
+                    listed.resize(padded, static_cast<std::uint32_t>(a));
+                    fluidB.resize(padded, 0.0);
                     // per neighbour, vectorised over them: W beyond the support is 0 (the kernels
                     // are written with (.)_+), so the skin's candidates need no test
                     double* __restrict w = hood.w();
@@ -415,7 +420,7 @@ private:
                     const double* isFluid = fluidB.data();
                     const double norm0 = k0.norm, invh0 = k0.invh;
 #pragma omp simd
-                    for (std::size_t k = 0; k < count; ++k) {
+                    for (std::size_t k = 0; k < padded; ++k) {
                         const std::size_t b = idx[k];
                         double r2 = 0;
                         for (int d = 0; d < dim; ++d) {
