@@ -220,15 +220,19 @@ template <int dim>
 inline bool invertMoments(const SymmetricMoments<dim>& A, SymmetricMoments<dim>& C, double minRcond) {
     constexpr int n = dim + 1;
     const MomentMatrix<dim> Af = A.full();
-    const double det = Af.determinant();
-    const MomentMatrix<dim> inv = Af.inverse();  // adjugate / det: finite wherever det != 0
-    const double rF2 = 1 / (Af.squaredNorm() * inv.squaredNorm());  // r_F^2: no square roots
-    const bool bounded = det > 0 && std::isfinite(rF2);
-    const double min2 = minRcond * minRcond;
-    bool ok;
-    if (bounded && rF2 >= min2) ok = true;
-    else if (bounded && n * n * rF2 < min2) ok = false;
-    else ok = wellConditioned<dim>(Af, minRcond) && det > 0;
+    MomentMatrix<dim> inv;  // adjugate / det, formed (with det, once) only where det != 0
+    double det;
+    bool invertible;
+    Af.computeInverseAndDetWithCheck(inv, det, invertible, 0.0);
+    bool ok = false;  // det <= 0 (or NaN): never corrected, as the eigenvalue test decides too
+    if (det > 0) {
+        // 1 / r_F^2: neither a square root nor a second division on the particle's chain
+        const double normProduct = Af.squaredNorm() * inv.squaredNorm(), min2 = minRcond * minRcond;
+        const bool bounded = normProduct > 0 && !std::isnan(normProduct);
+        if (bounded && normProduct * min2 <= 1) ok = true;           // r_F >= minRcond
+        else if (bounded && normProduct * min2 > n * n) ok = false;  // n r_F < minRcond
+        else ok = wellConditioned<dim>(Af, minRcond);
+    }
     if (ok) {
         C.setFull(inv);
         return true;
