@@ -235,7 +235,7 @@ private:
                 // and the SPS stress remain
                 if (correctedA) {
                     const auto k = kernelFor<VarH>(a, a, k0);
-                    const Vector<dim> G_aa = (k.W(0) * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>::Zero());
+                    const Vector<dim> G_aa = (k.W(0) * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>::Zero());  // y = 0
                     if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
                     if constexpr (Viscosity::needsStress) T_ab = 2 * T_a;
                     acc += viscosity_.acceleration(PairTerms<dim>{m_a, c_a, c_a, 1 / (2 * rho_a),
@@ -270,9 +270,7 @@ private:
                     if (viscous) T_ab = T_a + T_[b];
                 if constexpr (Corrected) {
                     const double W = k.W(q);
-                    const Vector<dim> G_ab =
-                        correctedA ? Vector<dim>((W * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>(-x_ab * invhOf<VarH>(a))))
-                                   : plain;
+                    const Vector<dim> G_ab = correctedA ? correctedGradient(C_a, invhOf<VarH>(a), x_ab, W) : plain;
                     const Vector<dim> G_ba = fluidB ? gradient<VarH>(b, -x_ab, W, [&] { return Vector<dim>(-plain); })
                                                     : Vector<dim>(-plain);
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
@@ -460,15 +458,16 @@ private:
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
+    //- The corrected G_ab = W (C_a p_ab)_{1..d} / h_a from C_a (the owner's, held by the caller, or C_[a]).
+    MSPH_INLINE static Vector<dim> correctedGradient(const SymmetricMoments<dim>& C_a, double invh_a, const Vector<dim>& x_ab, double W) {
+        return (W * invh_a) * C_a.timesTail(Vector<dim>(-x_ab * invh_a));
+    }
+
     //- G_ab for particle a: corrected, or plain() where a has no correction.
     template <bool VarH, class Plain>
     Vector<dim> gradient(std::size_t a, const Vector<dim>& x_ab, double W, const Plain& plain) const {
-        if constexpr (Corrected) {
-            if (corrected_[a]) {
-                const double invh = invhOf<VarH>(a);
-                return (W * invh) * C_[a].timesTail(Vector<dim>(-x_ab * invh));
-            }
-        }
+        if constexpr (Corrected)
+            if (corrected_[a]) return correctedGradient(C_[a], invhOf<VarH>(a), x_ab, W);
         return plain();
     }
 
