@@ -16,6 +16,8 @@
 #include "particles/SphModels.hpp"
 #include "kernels/KernelAt.hpp"
 
+#include <omp.h>
+
 namespace msph {
 
 template <int dim, class Kernel, bool Completeness>
@@ -31,8 +33,8 @@ public:
         for (std::size_t a = 0; a < n; ++a) h_[a] = s_.smoothingLength(P.rho[a]);
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
-#pragma omp parallel for schedule(static) reduction(+ : fallbacks)
-        for (std::size_t a = 0; a < n; ++a) {
+#pragma omp parallel reduction(+ : fallbacks)
+        for (auto [a, end] = neighbours.fluidShare(omp_get_thread_num(), omp_get_num_threads(), n); a < end; ++a) {
             rho_[a] = P.rho[a];
             if (P.type[a] != fluid) continue;
             const double invh_a = 1 / h_[a];

@@ -48,6 +48,8 @@
 #include "interaction/InteractionPass.hpp"
 #include "turbulence/PairTerms.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -359,8 +361,8 @@ private:
             std::vector<std::uint32_t> listed;
             std::vector<double> fluidB;  // 1 for a fluid neighbour (a byte array does not vectorise)
             NeighbourhoodSums<dim> hood;
-#pragma omp for schedule(static)
-            for (std::size_t a = 0; a < n; ++a) {
+            const auto [begin, end] = in.neighbours.fluidShare(omp_get_thread_num(), omp_get_num_threads(), n);
+            for (std::size_t a = begin; a < end; ++a) {
                 if (P.type[a] != fluid) {
                     if constexpr (Viscosity::needsStress) T_[a].setZero();
                     if constexpr (Corrected) {

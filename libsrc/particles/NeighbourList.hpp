@@ -41,6 +41,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <vector>
 
 namespace msph {
@@ -120,6 +121,22 @@ public:
         }
     }
 
+    //- The particles [begin, end) of thread t of T for a loop whose work is in its fluid
+    //  particles: whole blocks of the list, split so that each thread has about the same
+    //  number of fluid particles. (The cell order puts the fluid together: a static split by
+    //  index gave one of two threads 69% of the fluid of a 3D dam break.) The split depends
+    //  on the build alone, and each particle's work on nothing else: results do not change.
+    std::pair<std::size_t, std::size_t> fluidShare(std::size_t t, std::size_t T, std::size_t n) const {
+        const auto split = [&](std::size_t k) -> std::size_t {  // the start of share k
+            if (k == 0) return 0;
+            if (k >= T || fluidBefore_.empty()) return n;
+            const std::size_t target = (fluidBefore_.back() * k + T / 2) / T;
+            const auto block = std::lower_bound(fluidBefore_.begin(), fluidBefore_.end(), target) - fluidBefore_.begin();
+            return std::min(n, static_cast<std::size_t>(block) * blockSize);
+        };
+        return {split(t), split(t + 1)};
+    }
+
     long builds() const { return builds_; }
     const CellList<dim>& cells() const { return cells_; }
     //- Bytes held per particle (list, offsets, cells, positions at the build).
@@ -141,6 +158,7 @@ private:
         const double R2 = radius_ * radius_;
         const std::size_t blocks = (n + blockSize - 1) / blockSize;
         blocks_.resize(blocks);
+        fluidBefore_.assign(blocks + 1, 0);
         start_.resize(n);
         end_.resize(n);
         upper_.resize(n);
@@ -165,6 +183,7 @@ private:
                 start_[a] = static_cast<std::uint32_t>(own.size());
                 upper_[a] = static_cast<std::uint32_t>(encodeList(own, listed, lower, a));
                 end_[a] = static_cast<std::uint32_t>(own.size());
+                fluidBefore_[block + 1] += fluidA;
             }
             // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
             // in 3D): keep at most 1/8 spare, re-allocated with 1/16 spare for the next build's growth
@@ -175,6 +194,7 @@ private:
                 own.swap(tight);
             }
         }
+        std::partial_sum(fluidBefore_.begin(), fluidBefore_.end(), fluidBefore_.begin());
         // the positions at the build from the cells' origin, in single precision: valid() adds the
         // largest rounding to the displacement, so it never passes a list the exact test would not
         xBuild_.resize(n);
@@ -264,6 +284,7 @@ private:
     std::vector<std::vector<Word>> blocks_;  // neighbours of each block of particles, per particle in cell order
     std::vector<std::uint32_t> start_, end_; // per particle, its words in its block's buffer
     std::vector<std::uint32_t> upper_;       // per particle, the first word after it in (cell, index) order
+    std::vector<std::size_t> fluidBefore_;   // fluid particles in the blocks before each block
     using BuildPosition = Eigen::Matrix<float, dim, 1>;
     std::vector<BuildPosition> xBuild_;  // positions at the build from cells_.origin()
     double buildRounding_ = 0;           // the largest |x - xBuild_| at the build

@@ -217,3 +217,31 @@ TEST(NeighbourList, LargeStepsAreEscaped) {
     for (std::size_t a = 0; a < n; ++a) selfPairs += P.type[a] == fluid;
     EXPECT_EQ(2 * upperPairs, pairs - selfPairs) << "every pair of two particles once in the upper lists";
 }
+
+// fluidShare splits the particles among T threads in order, in whole blocks of the list, each
+// with the same number of fluid particles to within one block (1024 particles), also where the
+// fluid is all at one end of the order (a split by index would give one thread 5/6 of it).
+TEST(NeighbourList, FluidSharesAreEqualWhereTheFluidIsAtOneEnd) {
+    ParticleSet<3> P;
+    std::mt19937 gen(15);
+    const auto points = randomPoints<3>(30000, 1.0, 15);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        P.add(points[i], Vector<3>::Zero(), 1000, 1, i < 15000 || gen() % 5 == 0 ? fluid : boundary);
+    NeighbourList<3> list(0.01);
+    list.build(P, 0.05);
+    std::size_t fluidCount = 0;
+    for (auto t : P.type) fluidCount += t == fluid;
+    for (std::size_t T = 1; T <= 4; ++T) {
+        std::size_t next = 0;
+        for (std::size_t t = 0; t < T; ++t) {
+            const auto [begin, end] = list.fluidShare(t, T, P.size());
+            ASSERT_EQ(begin, next) << T << " threads: share " << t << " does not follow the one before";
+            ASSERT_LE(begin, end);
+            std::size_t f = 0;
+            for (std::size_t a = begin; a < end; ++a) f += P.type[a] == fluid;
+            EXPECT_NEAR(static_cast<double>(f), static_cast<double>(fluidCount) / T, 1024.0) << T << " threads, share " << t;
+            next = end;
+        }
+        EXPECT_EQ(next, P.size()) << T << " threads: the shares miss the end";
+    }
+}
