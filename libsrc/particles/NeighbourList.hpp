@@ -124,7 +124,8 @@ public:
     //- The particles [begin, end) of thread t of T for a loop whose work is in its fluid
     //  particles: whole blocks of the list, split so that each thread has about the same
     //  number of fluid particles. (The cell order puts the fluid together: a static split by
-    //  index gave one of two threads 69% of the fluid of a 3D dam break.) The split depends
+    //  index gives one of two threads about 70% of the fluid of the 3D step benchmark's dam
+    //  break, counted from its geometry.) The split depends
     //  on the build alone, and each particle's work on nothing else: results do not change.
     std::pair<std::size_t, std::size_t> fluidShare(std::size_t t, std::size_t T, std::size_t n) const {
         const auto split = [&](std::size_t k) -> std::size_t {  // the start of share k
