@@ -21,10 +21,10 @@
 // Each pair once: a's list is in (cell, index) order, so the b after a in
 // that order (forEachUpper) list every pair exactly once, owned by the
 // earlier of the two. b then lies in a's slab of cells or the next one
-// (CellList), so forEachOwner runs the slabs as tasks, an odd slab after the
-// even slabs either side: two owners running at once never share a
-// particle, and each particle receives its contributions in an order fixed
-// by the positions alone, the same for any thread count.
+// (CellList), so forEachOwner sweeps the even slabs in parallel, then the
+// odd ones: two owners running at once never share a particle, and each
+// particle receives its contributions in an order fixed by the positions
+// alone, the same for any thread count.
 //
 // Storage: each entry is the 2-byte step from the entry before it (the first
 // from a), since a sorted build lists a's neighbours in increasing index, in
