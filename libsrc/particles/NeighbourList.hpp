@@ -110,33 +110,14 @@ public:
     }
 
     //- Call owner(a) for every particle, in parallel, such that no two calls
-    //  running at once touch a common particle through forEachUpper: each slab
-    //  is a task on one thread, in cell order; an even slab may run at any
-    //  time, an odd slab s once the even slabs s - 1 and s + 1 (which write
-    //  into s and are written into by it) are done. Each particle of slab s then
-    //  receives the contributions of slab s - 1's owners and of its own in the
-    //  same order as if all even slabs ran before all odd ones, whatever the
-    //  thread count and schedule, with no barrier between the two: a thread
-    //  that has run out of even slabs takes an odd one as soon as its
-    //  neighbours are done (a phase of whole slabs left one of two threads
-    //  waiting for the last slab).
+    //  running at once touch a common particle through forEachUpper: the even
+    //  slabs first, then the odd ones, each slab on one thread in cell order.
     template <class F>
     void forEachOwner(F&& owner) const {
         const std::size_t slabs = cells_.slabs();
-        std::vector<char> tokens(slabs + 1);  // dependence tokens: only their addresses matter
-        char* done = tokens.data();
-#pragma omp parallel
-#pragma omp single
-        {
-            for (std::size_t s = 0; s < slabs; s += 2) {
-#pragma omp task depend(out : done[s])
-                cells_.forEachInSlab(s, owner);
-            }
-            for (std::size_t s = 1; s < slabs; s += 2) {
-                // done[slabs] has no task: a last odd slab waits for the one before only
-#pragma omp task depend(in : done[s - 1], done[s + 1])
-                cells_.forEachInSlab(s, owner);
-            }
+        for (std::size_t parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1)
+            for (std::size_t s = parity; s < slabs; s += 2) cells_.forEachInSlab(s, owner);
         }
     }
 
