@@ -16,8 +16,6 @@
 #include "particles/SphModels.hpp"
 #include "kernels/KernelAt.hpp"
 
-#include <omp.h>
-
 namespace msph {
 
 template <int dim, class Kernel, bool Completeness>
@@ -34,7 +32,7 @@ public:
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
 #pragma omp parallel reduction(+ : fallbacks)
-        for (auto [a, end] = neighbours.fluidShare(omp_get_thread_num(), omp_get_num_threads(), n); a < end; ++a) {
+        for (auto [a, end] = neighbours.threadFluidShare(n); a < end; ++a) {
             rho_[a] = P.rho[a];
             if (P.type[a] != fluid) continue;
             const double invh_a = 1 / h_[a];

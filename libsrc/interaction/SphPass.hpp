@@ -48,8 +48,6 @@
 #include "interaction/InteractionPass.hpp"
 #include "turbulence/PairTerms.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -361,7 +359,7 @@ private:
             std::vector<std::uint32_t> listed;
             std::vector<double> fluidB;  // 1 for a fluid neighbour (a byte array does not vectorise)
             NeighbourhoodSums<dim> hood;
-            const auto [begin, end] = in.neighbours.fluidShare(omp_get_thread_num(), omp_get_num_threads(), n);
+            const auto [begin, end] = in.neighbours.threadFluidShare(n);
             for (std::size_t a = begin; a < end; ++a) {
                 if (P.type[a] != fluid) {
                     if constexpr (Viscosity::needsStress) T_[a].setZero();

@@ -37,6 +37,8 @@
 #include "particles/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -125,8 +127,8 @@ public:
     //  particles: whole blocks of the list, split so that each thread has about the same
     //  number of fluid particles. (The cell order puts the fluid together: a static split by
     //  index gives one of two threads about 70% of the fluid of the 3D step benchmark's dam
-    //  break, counted from its geometry.) The split depends
-    //  on the build alone, and each particle's work on nothing else: results do not change.
+    //  break, counted from its geometry.) The split depends on the build alone, and each
+    //  particle's work on nothing else: results do not change.
     std::pair<std::size_t, std::size_t> fluidShare(std::size_t t, std::size_t T, std::size_t n) const {
         const auto split = [&](std::size_t k) -> std::size_t {  // the start of share k
             if (k == 0) return 0;
@@ -136,6 +138,10 @@ public:
             return std::min(n, static_cast<std::size_t>(block) * blockSize);
         };
         return {split(t), split(t + 1)};
+    }
+    //- fluidShare of the calling thread in the current parallel region.
+    std::pair<std::size_t, std::size_t> threadFluidShare(std::size_t n) const {
+        return fluidShare(static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads()), n);
     }
 
     long builds() const { return builds_; }
