@@ -267,7 +267,7 @@ private:
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 const bool viscous = !freeSlip || (fluidA && fluidB);  // free-slip walls exert no viscous force
                 if constexpr (Viscosity::needsStress)
-                    if (viscous) T_ab = T_a + T_[b];
+                    if (viscous) assignSum(T_ab, T_a, T_[b]);
                 if constexpr (Corrected) {
                     const double W = k.W(q);
                     const Vector<dim> G_ab = correctedA ? correctedGradient(C_a, invhOf<VarH>(a), x_ab, W) : plain;

@@ -21,10 +21,10 @@
 // Each pair once: a's list is in (cell, index) order, so the b after a in
 // that order (forEachUpper) list every pair exactly once, owned by the
 // earlier of the two. b then lies in a's slab of cells or the next one
-// (CellList), so forEachOwner sweeps the even slabs in parallel, then the
-// odd ones: two owners running at once never share a particle, and each
-// particle receives its contributions in an order fixed by the positions
-// alone, the same for any thread count.
+// (CellList), so forEachOwner sweeps the slabs in parallel, an odd one only
+// once its two even neighbours are done: two owners running at once never
+// share a particle, and each particle receives its contributions in an order
+// fixed by the positions alone, the same for any thread count.
 //
 // Storage: each entry is the 2-byte step from the entry before it (the first
 // from a), since a sorted build lists a's neighbours in increasing index, in
@@ -40,6 +40,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -112,14 +113,35 @@ public:
     }
 
     //- Call owner(a) for every particle, in parallel, such that no two calls
-    //  running at once touch a common particle through forEachUpper: the even
-    //  slabs first, then the odd ones, each slab on one thread in cell order.
+    //  running at once touch a common particle through forEachUpper: each slab
+    //  runs on one thread, in cell order; an even slab at any time, an odd slab
+    //  s once the even slabs s - 1 and s + 1 (which it writes into and which
+    //  write into it) are done. Each particle of slab s then receives the
+    //  contributions of slab s - 1's owners and of its own in the same order as
+    //  if all even slabs ran before all odd ones, whatever the thread count and
+    //  schedule, with no barrier between the two: a thread that has run out of
+    //  even slabs takes an odd one as soon as its two neighbours are done (two
+    //  phases of whole slabs left one of two threads waiting for the last slab).
+    //  Threads claim slabs in the order evens, then odds, so every slab waited
+    //  for has been claimed by a thread that is running it without waiting.
     template <class F>
     void forEachOwner(F&& owner) const {
-        const std::size_t slabs = cells_.slabs();
-        for (std::size_t parity = 0; parity < 2; ++parity) {
-#pragma omp parallel for schedule(dynamic, 1)
-            for (std::size_t s = parity; s < slabs; s += 2) cells_.forEachInSlab(s, owner);
+        const std::size_t slabs = cells_.slabs(), evens = (slabs + 1) / 2;
+        std::vector<std::atomic<int>> done(slabs);  // zero (C++20 value-initialises atomics)
+        std::atomic<std::size_t> next{0};
+        const auto await = [](const std::atomic<int>& flag) {
+            while (!flag.load(std::memory_order_acquire)) flag.wait(0, std::memory_order_acquire);
+        };
+#pragma omp parallel
+        for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < slabs;) {
+            const std::size_t s = i < evens ? 2 * i : 2 * (i - evens) + 1;
+            if (s % 2 == 1) {
+                await(done[s - 1]);
+                if (s + 1 < slabs) await(done[s + 1]);
+            }
+            cells_.forEachInSlab(s, owner);
+            done[s].store(1, std::memory_order_release);
+            done[s].notify_all();
         }
     }
 

@@ -19,4 +19,10 @@ MSPH_INLINE inline void addScaled(Vector<dim>& y, double s, const Vector<dim>& x
     for (int d = 0; d < dim; ++d) y[d] += s * x[d];
 }
 
+//- y = a + b for fixed-size Eigen matrices, element by element (the same reason).
+template <class Matrix>
+MSPH_INLINE inline void assignSum(Matrix& y, const Matrix& a, const Matrix& b) {
+    for (int k = 0; k < Matrix::SizeAtCompileTime; ++k) y.data()[k] = a.data()[k] + b.data()[k];
+}
+
 }  // namespace msph

@@ -55,7 +55,15 @@ struct LaminarSPS {
 
     template <int dim>
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
-        return laminar.acceleration(t) + t.m_b * (*t.T * t.G_ab);  // the pass's T = (tau/rho)_a / rho_a + (tau/rho)_b / rho_b
+        // laminar + m_b T G_ab, the pass's T = (tau/rho)_a / rho_a + (tau/rho)_b / rho_b; written out
+        // (Eigen's expression left out of line in the corrected pair loop: 13% of a 3D step)
+        Vector<dim> acc = laminar.acceleration(t);
+        for (int i = 0; i < dim; ++i) {
+            double TG = 0;
+            for (int j = 0; j < dim; ++j) TG += (*t.T)(i, j) * t.G_ab[j];
+            acc[i] += t.m_b * TG;
+        }
+        return acc;
     }
 };
 

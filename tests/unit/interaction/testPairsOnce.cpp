@@ -16,6 +16,7 @@
 
 #include <omp.h>
 
+#include <atomic>
 #include <random>
 #include <set>
 
@@ -177,8 +178,48 @@ void eachPairListedOnce(int n) {
     EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), static_cast<long>(box.P.size()));
 }
 
+//- forEachOwner on 4 threads, owners slowed so that slabs overlap in time: no two owners
+//  running at once touch a common particle (a or its upper neighbours), and every particle meets
+//  its owners in the order of a serial sweep of the even slabs, then the odd ones.
+template <int dim>
+void ownersNeverShareAParticle(int n) {
+    Box<dim> box(n);
+    const auto& L = box.neighbours;
+    const std::size_t N = box.P.size(), slabs = L.cells().slabs();
+    ASSERT_GE(slabs, 4u);
+    std::vector<std::vector<std::size_t>> expected(N), seen(N);
+    const auto record = [&](std::vector<std::vector<std::size_t>>& log, std::size_t a) {
+        log[a].push_back(a);
+        L.forEachUpper(a, [&](std::size_t b) { log[b].push_back(a); });
+    };
+    for (std::size_t parity = 0; parity < 2; ++parity)
+        for (std::size_t s = parity; s < slabs; s += 2) L.cells().forEachInSlab(s, [&](std::size_t a) { record(expected, a); });
+    std::vector<std::atomic<int>> busy(N);
+    std::atomic<long> shared{0};
+    const auto claim = [&](std::size_t a, int by) {
+        shared += (busy[a].fetch_add(by) + by) > (by > 0 ? 1 : 0);
+        L.forEachUpper(a, [&](std::size_t b) { shared += (busy[b].fetch_add(by) + by) > (by > 0 ? 1 : 0); });
+    };
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(4);
+    L.forEachOwner([&](std::size_t a) {
+        claim(a, 1);
+        record(seen, a);
+        // every fourth slab slow (some 20 us per owner): a thread done with a fast even slab
+        // reaches the odd ones while the slow slab beside them still runs
+        volatile double x = 1;
+        for (int k = 0, end = L.cells().slabOf(a) % 4 == 0 ? 6000 : 100; k < end; ++k) x = x * 1.0000001;
+        claim(a, -1);
+    });
+    omp_set_num_threads(threads);
+    EXPECT_EQ(shared.load(), 0) << "two owners running at once touched a common particle";
+    EXPECT_EQ(seen, expected) << "a particle met its owners in another order than the serial sweep's";
+}
+
 }  // namespace
 
+TEST(PairsOnce, OwnersNeverShareAParticleAndKeepTheSerialOrder2D) { ownersNeverShareAParticle<2>(30); }
+TEST(PairsOnce, OwnersNeverShareAParticleAndKeepTheSerialOrder3D) { ownersNeverShareAParticle<3>(9); }
 TEST(PairsOnce, RatesAreTheGathersToRoundOff2D) { everySetting<2>(30); }
 TEST(PairsOnce, RatesAreTheGathersToRoundOff3D) { everySetting<3>(9); }
 TEST(PairsOnce, EveryListedPairOnceInAdjacentSlabs2D) { eachPairListedOnce<2>(30); }
