@@ -1,8 +1,9 @@
 #!/bin/bash
 # Every pair loop of the optimised interaction library's passes (each pair
 # once: the NeighbourList::forEachUpper loops of every variant) has its Eigen
-# operations inlined: no call from one to an out-of-line Eigen function. GCC inlines Eigen's small
-# expressions only while the translation unit's inlining budget lasts, so a
+# operations inlined: no call from one to an out-of-line Eigen function.
+# GCC inlines Eigen's small expressions only while the translation unit's
+# inlining budget lasts, so a
 # change elsewhere in Passes2D.cpp / Passes3D.cpp can leave, say, a vector sum
 # as a call per pair: 13% of a 3D mSPH-T-K step, once (README, Speed). Such a
 # call makes this test fail, naming the loop and the function.

@@ -196,9 +196,10 @@ void ownersNeverShareAParticle(int n) {
         for (std::size_t s = parity; s < slabs; s += 2) L.cells().forEachInSlab(s, [&](std::size_t a) { record(expected, a); });
     std::vector<std::atomic<int>> busy(N);
     std::atomic<long> shared{0};
-    const auto claim = [&](std::size_t a, int by) {
-        shared += (busy[a].fetch_add(by) + by) > (by > 0 ? 1 : 0);
-        L.forEachUpper(a, [&](std::size_t b) { shared += (busy[b].fetch_add(by) + by) > (by > 0 ? 1 : 0); });
+    const auto claim = [&](std::size_t a, int by) {  // by = +1 takes a's particles (counting those taken), -1 frees them
+        const auto take = [&](std::size_t b) { shared += busy[b].fetch_add(by) != 0 && by > 0; };
+        take(a);
+        L.forEachUpper(a, take);
     };
     const int threads = omp_get_max_threads();
     omp_set_num_threads(4);
