@@ -23,6 +23,8 @@
 #include "core/Dictionary.hpp"
 #include "turbulence/LaminarViscosity.hpp"
 
+#include <cmath>
+
 namespace msph {
 
 struct LaminarSPS {
@@ -53,15 +55,24 @@ struct LaminarSPS {
                ((2.0 / 3.0) * CI * Delta * Delta * S2) * Tensor<dim>::Identity();
     }
 
+    //- laminar + m_b T G_ab, the pass's T = (tau/rho)_a / rho_a + (tau/rho)_b / rho_b. Written out: GCC
+    //  left Eigen's expression out of line in the corrected pair loops, a call per pair (13% of a 3D
+    //  mSPH-T-K step once), and the build test pairLoopsInlined.sh fails on such calls. The products
+    //  and fused multiply-adds are those of that compiled expression, in its order, to keep the
+    //  rounding near what it was: the impact peaks of a dam break move with any rounding (README,
+    //  Speed: a plain loop here moved one of them from +73% to +350%).
     template <int dim>
     MSPH_INLINE Vector<dim> acceleration(const PairTerms<dim>& t) const {
-        // laminar + m_b T G_ab, the pass's T = (tau/rho)_a / rho_a + (tau/rho)_b / rho_b; written out
-        // (Eigen's expression left out of line in the corrected pair loop: 13% of a 3D step)
+        const Tensor<dim>& T = *t.T;
+        const Vector<dim>& G = t.G_ab;
+        const double m = t.m_b;
         Vector<dim> acc = laminar.acceleration(t);
-        for (int i = 0; i < dim; ++i) {
-            double TG = 0;
-            for (int j = 0; j < dim; ++j) TG += (*t.T)(i, j) * t.G_ab[j];
-            acc[i] += t.m_b * TG;
+        const auto row = [&](int i) { return std::fma(m * T(i, 1), G[1], (m * T(i, 0)) * G[0]); };
+        if constexpr (dim == 2) {
+            for (int i = 0; i < 2; ++i) acc[i] += row(i);
+        } else {
+            for (int i = 0; i < 2; ++i) acc[i] += std::fma(m * T(i, 2), G[2], row(i));
+            acc[2] += std::fma(m * T(2, 0), G[0], std::fma(m * T(2, 2), G[2], (m * T(2, 1)) * G[1]));
         }
         return acc;
     }
