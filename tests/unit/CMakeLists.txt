@@ -21,7 +21,7 @@ add_library(msphTestUserModel SHARED core/UserModel.cpp)
 target_link_libraries(msphTestUserModel PRIVATE msphParticles)
 set_target_properties(msphTestUserModel PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-msph_unit_test(testCore SOURCES core/testDictionary.cpp core/testRegistry.cpp core/testFieldIO.cpp LINK msphParticles)
+msph_unit_test(testCore SOURCES core/testDictionary.cpp core/testRegistry.cpp core/testFieldIO.cpp core/testThreadTuner.cpp LINK msphParticles)
 add_dependencies(testCore msphTestUserModel)
 msph_unit_test(testKernels SOURCES kernels/testKernels.cpp kernels/testLatticeStability.cpp LINK msphKernels)
 msph_unit_test(testParticles SOURCES particles/testCellList.cpp particles/testParticles.cpp LINK msphParticles)

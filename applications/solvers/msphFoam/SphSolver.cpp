@@ -271,7 +271,9 @@ void SphSolver<dim>::removeEscaped() {
 template <int dim>
 void SphSolver<dim>::executeFunctionObjects() {
     if (functions_.empty() && !onStep) return;
-    updateNeighbours(false);
+    // Between two steps: a list built here is the sorted build that the next step's start would
+    // make (from the same positions), so that sampling never changes the run.
+    updateNeighbours(true);
     updateEquationOfState();  // p from rho^{n+1}, not a stage value
     const SolverView<dim> view{P_, p_, neighbours_, s_, state_.time, state_.step};
     for (auto& f : functions_) f->execute(view);
@@ -332,25 +334,42 @@ bool SphSolver<dim>::atEnd() const {
 }
 
 template <int dim>
+void SphSolver<dim>::tuneThreads() {
+    threadTuner_ = std::make_unique<ThreadTuner>(omp_get_max_threads());
+    if (!threadTuner_->active()) threadTuner_.reset();
+}
+
+template <int dim>
 void SphSolver<dim>::run() {
     for (const std::string& name : removeInterruptedWrites(caseDir_))
         std::cout << "Removed " << name << ": a write that an earlier run did not finish (killed?)\n";
     std::cout << "Particles: " << P_.size() << " (" << P_.count(fluid) << " fluid, " << P_.count(boundary)
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
-              << " m/s, threads = " << omp_get_max_threads() << "\n"
+              << " m/s, threads = " << omp_get_max_threads()
+              << (threadTuner_ ? " (fewer while other work competes for the cores; OMP_NUM_THREADS fixes it)" : "") << "\n"
               << (latticeWarning_.empty() ? "" : latticeWarning_ + "\n")
               << "Starting time loop at t = " << state_.time << " s, end time " << runTime_.endTime() << " s\n"
               << std::flush;
     start();
     const SignalHandlers signals;
-    while (!atEnd())
+    while (!atEnd()) {
         if (!advance()) return;  // stopped by stopAt or a signal, which said so
+        if (threadTuner_) {
+            const int threads = threadTuner_->threads();
+            if (threadTuner_->afterStep(static_cast<double>(P_.size())) != threads)
+                omp_set_num_threads(threadTuner_->threads());
+            if (const std::string line = threadTuner_->takeMessage(); !line.empty()) std::cout << line << std::endl;
+        }
+    }
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_.wallStart).count();
     const long steps = state_.step - loop_.stepStart;
     std::printf("End: %ld steps, %zu particles, wall time %.3f s, %.4g particle-steps/s, %ld neighbour-list builds",
                 steps, P_.size(), wall, loop_.particleSteps / std::max(wall, 1e-9), neighbours_.builds());
     if (escaped_ > 0) std::printf(", %ld fluid particles escaped the domain", escaped_);
+    if (threadTuner_ && threadTuner_->wallFewer() > 0)
+        std::printf(", %.0f%% of the wall time on fewer threads (the cores were busy)",
+                    100 * threadTuner_->wallFewer() / threadTuner_->wallTuned());
     std::printf("\n");
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "core/Dictionary.hpp"
+#include "core/ThreadTuner.hpp"
 #include "core/Time.hpp"
 #include "particles/ParticleIO.hpp"
 #include "interaction/InteractionPass.hpp"
@@ -54,6 +55,10 @@ public:
     long steps() const { return state_.step; }
     long neighbourBuilds() const { return neighbours_.builds(); }
 
+    //- Let run() choose the thread count while other work competes for the
+    //  cores (core/ThreadTuner.hpp); msphFoam does where OMP_NUM_THREADS is unset.
+    void tuneThreads();
+
     //- Called after every step (tests use it to sample).
     std::function<void(const SolverView<dim>&)> onStep;
 
@@ -70,7 +75,7 @@ private:
     //  unusable edit is reported and ignored. Returns whether it changed.
     bool rereadControlDict();
     //- Make the neighbour list hold every pair within the support now;
-    //  `stepStart`: a rebuild may also re-sort the particles.
+    //  `stepStart` (or between two steps): a rebuild may also re-sort the particles.
     void updateNeighbours(bool stepStart);
     double largestSmoothingLength() const;
     //- The next write time after now, at most endTime.
@@ -106,6 +111,7 @@ private:
     long fallbacks_ = 0;        // ill-conditioned moment matrices since the last log line
     bool sortNext_ = true;      // re-sort at the next step start (after a write: restarts reproduce the order)
     std::vector<std::unique_ptr<FunctionObject<dim>>> functions_;
+    std::unique_ptr<ThreadTuner> threadTuner_;
 
     struct Loop {                     // what the time loop keeps between steps
         std::chrono::steady_clock::time_point wallStart;

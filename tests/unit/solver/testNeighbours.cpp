@@ -15,7 +15,9 @@
 #include <omp.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 
 using namespace msph;
@@ -83,15 +85,18 @@ void neighboursDuringDamBreak(const std::string& scheme) {
 }
 
 
-//- The particle state (by id) after a dam break run to 0.1 s on `threads` threads.
+//- The particle state (by id) after a dam break run to 0.1 s on `threads`
+//  threads; 0: 1, 2 and 4 threads in turn, changed after every step (as the
+//  thread tuner of msphFoam changes them between steps).
 ParticleSet<2> runOnThreads(const std::string& schemes, const std::string& turbulence, int threads) {
     test::TempDir dir;
     writeDamBreak(dir, schemes, turbulence, 0.1);
     const Dictionary controlDict = Dictionary::read(dir.path("system/controlDict"));
     loadLibraries(controlDict);
     const int before = omp_get_max_threads();
-    omp_set_num_threads(threads);
+    omp_set_num_threads(threads > 0 ? threads : 1);
     SphSolver<2> solver(dir.path(), controlDict);
+    if (threads == 0) solver.onStep = [](const SolverView<2>& v) { omp_set_num_threads(1 << (v.step % 3)); };
     solver.run();
     omp_set_num_threads(before);
     ParticleSet<2> P = solver.particles();
@@ -99,18 +104,20 @@ ParticleSet<2> runOnThreads(const std::string& schemes, const std::string& turbu
     return P;
 }
 
-// Bitwise the same state for 1, 2 and 4 threads: every particle gathers
+// Bitwise the same state for 1, 2 and 4 threads, and for a thread count
+// changed between steps: every particle gathers
 // over its own list in a fixed order, and the reductions (min dt, max force)
 // are exact.
 void sameForAnyThreadCount(const std::string& schemes, const std::string& turbulence) {
     const ParticleSet<2> one = runOnThreads(schemes, turbulence, 1);
-    for (int threads : {2, 4}) {
+    for (int threads : {2, 4, 0}) {
         const ParticleSet<2> P = runOnThreads(schemes, turbulence, threads);
         ASSERT_EQ(P.size(), one.size());
         long differ = 0;
         for (std::size_t a = 0; a < P.size(); ++a)
             differ += !(P.x[a] == one.x[a] && P.u[a] == one.u[a] && P.rho[a] == one.rho[a]);
-        EXPECT_EQ(differ, 0) << threads << " threads: particles differing from the 1-thread run";
+        EXPECT_EQ(differ, 0) << (threads ? std::to_string(threads) + " threads" : "1, 2, 4 threads in turn")
+                             << ": particles differing from the 1-thread run";
     }
 }
 
@@ -122,6 +129,40 @@ TEST(NeighbourList, NoPairMissedDuringADamBreakVelocityVerlet) { neighboursDurin
 TEST(ThreadIndependence, SphIsBitwiseTheSameFor1And2And4Threads) {
     sameForAnyThreadCount("boundary { type dynamic; }\n", artificial);
 }
+// A probe sampling every step needs the neighbour list between two steps; a
+// list built there must be the sorted build that the next step would have
+// made, else the particles' order, and so the rounding of every later sum,
+// depends on the sampling (it did: 901 of 1168 particles differed at 0.1 s).
+TEST(FunctionObjects, SamplingEveryStepLeavesTheRunBitwiseAlone) {
+    test::TempDir plain, sampled;
+    for (const test::TempDir* dir : {&plain, &sampled})
+        writeDamBreak(*dir, "boundary { type dynamic; }\n", artificial, 0.1);
+    {
+        std::ifstream in(sampled.path("system/controlDict"));
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        text.replace(text.find("msphBoundaries);"), 16, "msphBoundaries msphSampling);");
+        sampled.write("system/controlDict", text);
+    }
+    sampled.write("system/probesDict", std::string(header) +
+                                           "wall { type probes; fields (p U); probeLocations ((0.6 0.02) (0.3 0.05)); }\n"
+                                           "level { type gauges; gaugeLocations ((0.4 0)); }\n");
+    std::vector<ParticleSet<2>> ends;
+    for (const test::TempDir* dir : {&plain, &sampled}) {
+        const Dictionary controlDict = Dictionary::read(dir->path("system/controlDict"));
+        loadLibraries(controlDict);
+        SphSolver<2> solver(dir->path(), controlDict);
+        solver.run();
+        ends.push_back(solver.particles());
+        ends.back().permute(ends.back().idOrder());
+    }
+    ASSERT_TRUE(std::filesystem::exists(sampled.path("postProcessing/wall/0/p")));
+    ASSERT_EQ(ends[0].size(), ends[1].size());
+    long differ = 0;
+    for (std::size_t a = 0; a < ends[0].size(); ++a)
+        differ += !(ends[0].x[a] == ends[1].x[a] && ends[0].u[a] == ends[1].u[a] && ends[0].rho[a] == ends[1].rho[a]);
+    EXPECT_EQ(differ, 0) << "particles that differ at 0.1 s with the probes and gauges sampling every step";
+}
+
 TEST(ThreadIndependence, MsphTKIsBitwiseTheSameFor1And2And4Threads) {
     sameForAnyThreadCount("kernelCorrection completeness;\nmomentumGradient conservative;\n"
                           "densityFilter { type reinitialise; kernel completeness; interval 20; }\n"
