@@ -31,6 +31,10 @@ class FunctionObject {
 public:
     virtual ~FunctionObject() = default;
     virtual void execute(const SolverView<dim>& view) = 0;
+    //- Whether execute would sample at this time and step: the solver prepares
+    //  nothing for its function objects (neighbours, pressure) at a step where
+    //  none is due. By default at every step.
+    virtual bool due(double /*time*/, long /*step*/) const { return true; }
 
     struct Context {
         std::string name;           // the sub-dictionary's keyword

@@ -25,6 +25,7 @@ class EnergyBudget final : public FunctionObject<dim> {
 public:
     EnergyBudget(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
+    bool due(double time, long) const override { return interval_.dueAt(time); }
 
     struct Energies {
         double kinetic = 0, potential = 0, internal = 0;

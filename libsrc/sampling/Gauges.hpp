@@ -35,6 +35,7 @@ class Gauges final : public FunctionObject<dim> {
 public:
     Gauges(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
+    bool due(double time, long) const override { return interval_.dueAt(time); }
 
     enum class Method { highest, integral };
 

@@ -23,6 +23,7 @@ class HydrostaticDeviation final : public FunctionObject<dim> {
 public:
     HydrostaticDeviation(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
+    bool due(double time, long) const override { return interval_.dueAt(time); }
 
 private:
     SampleInterval interval_;

@@ -11,9 +11,13 @@ SampleInterval::SampleInterval(const Dictionary& dict, bool everyCall) : everyCa
     interval_ = dict.getPositiveOrDefault("writeInterval", 0.0, true);
 }
 
+bool SampleInterval::dueAt(double time) const {
+    return everyCall_ || interval_ == 0 || time >= next_ - 1e-9 * interval_;
+}
+
 bool SampleInterval::due(double time) {
     if (everyCall_ || interval_ == 0) return true;
-    if (time < next_ - 1e-9 * interval_) return false;
+    if (!dueAt(time)) return false;
     next_ = (std::floor(time / interval_ + 1e-9) + 1) * interval_;
     return true;
 }

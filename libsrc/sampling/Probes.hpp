@@ -67,6 +67,9 @@ std::vector<Vector<dim>> readLocations(const Dictionary& dict, const std::string
 class SampleInterval {
 public:
     SampleInterval(const Dictionary& dict, bool everyCall);
+    //- Whether it is due (without moving on to the next time).
+    bool dueAt(double time) const;
+    //- Whether it is due; if so the next time is the next multiple.
     bool due(double time);
 
 private:
@@ -79,6 +82,7 @@ class Probes final : public FunctionObject<dim> {
 public:
     Probes(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
+    bool due(double time, long) const override { return interval_.dueAt(time); }
 
 private:
     std::string name_;

@@ -23,6 +23,7 @@ class SurgeFront final : public FunctionObject<dim> {
 public:
     SurgeFront(const typename FunctionObject<dim>::Context& context, const Dictionary& dict);
     void execute(const SolverView<dim>& view) override;
+    bool due(double, long step) const override { return step % interval_ == 0; }
 
     //- The front position for a state (also used by tests).
     static double front(const SolverView<dim>& view, const Vector<dim>& origin, const Vector<dim>& direction,

@@ -7,6 +7,7 @@
 
 #include <csignal>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -270,7 +271,9 @@ void SphSolver<dim>::removeEscaped() {
 
 template <int dim>
 void SphSolver<dim>::executeFunctionObjects() {
-    if (functions_.empty() && !onStep) return;
+    if (!onStep && std::none_of(functions_.begin(), functions_.end(),
+                                [&](const auto& f) { return f->due(state_.time, state_.step); }))
+        return;  // free between samples
     // Between two steps: a list built here is the sorted build that the next step's start would
     // make (from the same positions), so that sampling never changes the run.
     updateNeighbours(true);

@@ -133,10 +133,9 @@ TEST(ThreadIndependence, SphIsBitwiseTheSameFor1And2And4Threads) {
 // list built there must be the sorted build that the next step would have
 // made, else the particles' order, and so the rounding of every later sum,
 // depends on the sampling (it did: 901 of 1168 particles differed at 0.1 s).
-TEST(FunctionObjects, SamplingEveryStepLeavesTheRunBitwiseAlone) {
+void samplingLeavesTheRunAlone(const std::string& schemes, const std::string& turbulence) {
     test::TempDir plain, sampled;
-    for (const test::TempDir* dir : {&plain, &sampled})
-        writeDamBreak(*dir, "boundary { type dynamic; }\n", artificial, 0.1);
+    for (const test::TempDir* dir : {&plain, &sampled}) writeDamBreak(*dir, schemes, turbulence, 0.1);
     {
         std::ifstream in(sampled.path("system/controlDict"));
         std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -145,7 +144,7 @@ TEST(FunctionObjects, SamplingEveryStepLeavesTheRunBitwiseAlone) {
     }
     sampled.write("system/probesDict", std::string(header) +
                                            "wall { type probes; fields (p U); probeLocations ((0.6 0.02) (0.3 0.05)); }\n"
-                                           "level { type gauges; gaugeLocations ((0.4 0)); }\n");
+                                           "level { type gauges; gaugeLocations ((0.4 0)); writeInterval 0.003; }\n");
     std::vector<ParticleSet<2>> ends;
     for (const test::TempDir* dir : {&plain, &sampled}) {
         const Dictionary controlDict = Dictionary::read(dir->path("system/controlDict"));
@@ -160,7 +159,16 @@ TEST(FunctionObjects, SamplingEveryStepLeavesTheRunBitwiseAlone) {
     long differ = 0;
     for (std::size_t a = 0; a < ends[0].size(); ++a)
         differ += !(ends[0].x[a] == ends[1].x[a] && ends[0].u[a] == ends[1].u[a] && ends[0].rho[a] == ends[1].rho[a]);
-    EXPECT_EQ(differ, 0) << "particles that differ at 0.1 s with the probes and gauges sampling every step";
+    EXPECT_EQ(differ, 0) << "particles that differ at 0.1 s with probes sampling every step and gauges every 3 ms";
+}
+
+TEST(FunctionObjects, SamplingLeavesTheRunBitwiseAlone) {
+    samplingLeavesTheRunAlone("boundary { type dynamic; }\n", artificial);
+    samplingLeavesTheRunAlone("kernelCorrection completeness;\nmomentumGradient stabilised;\n"
+                              "densityFilter { type reinitialise; kernel completeness; interval 20; }\n"
+                              "boundary { type adami; wallViscosity freeSlip; }\ntimeScheme velocityVerlet;\n"
+                              "densityDiffusion { type fourtakas; }\n",
+                              "model laminarSPS;\n");
 }
 
 TEST(ThreadIndependence, MsphTKIsBitwiseTheSameFor1And2And4Threads) {
