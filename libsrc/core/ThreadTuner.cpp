@@ -52,7 +52,8 @@ int ThreadTuner::afterStep(double work) {
     work_ += work;
     ++steps_;
     const double now = clock_();
-    if (steps_ >= s_.minSteps && now - windowStart_ >= s_.window) endWindow(now);
+    const double window = phase_ == Phase::watch ? s_.watchWindow : s_.window;
+    if (steps_ >= s_.minSteps && now - windowStart_ >= window) endWindow(now);
     return threads_;
 }
 
@@ -73,15 +74,21 @@ void ThreadTuner::endWindow(double now) {
             lastChoice_ = maxThreads_;  // the cores are ours again
         }
         break;
-    case Phase::trial: {
-        const int choice = rate > rateAll_ ? half : maxThreads_;
+    case Phase::trial:  // then all threads once more: the trial is compared with the mean of both sides
+        rateHalf_ = rate;
+        phase_ = Phase::check;
+        threads_ = maxThreads_;
+        break;
+    case Phase::check: {
+        const double all = 0.5 * (rateAll_ + rate);
+        const int choice = rateHalf_ > s_.margin * all ? half : maxThreads_;
         holdLength_ = choice == lastChoice_ ? std::min(2 * holdLength_, s_.maxHold) : s_.hold;
         if (choice != lastChoice_) {
-            char line[200];
+            char line[220];
             std::snprintf(line, sizeof line,
                           "Threads: %d (other work competes for the cores: %d thread%s did %.3gx the work per second "
                           "of %d); checked again after %d windows of at least %g s",
-                          choice, half, half == 1 ? "" : "s", rate / rateAll_, maxThreads_, holdLength_, s_.window);
+                          choice, half, half == 1 ? "" : "s", rateHalf_ / all, maxThreads_, holdLength_, s_.window);
             message_ = line;
         }
         lastChoice_ = choice;

@@ -6,15 +6,19 @@
 // slower than on one (measured: README, Speed). The tuner watches for that
 // and measures instead of guessing:
 //
-//   watch   all threads; at the end of each window (at least `window`
-//           seconds of wall time and `minSteps` steps) it reads how long the
+//   watch   all threads; at the end of each window (at least `watchWindow`
+//           seconds of wall time, `window` in the other phases, and
+//           `minSteps` steps) it reads how long the
 //           process's threads waited for a core (the kernel's run-queue
 //           delay, /proc/self/task/*/schedstat). Waiting less than
 //           `busyWait` of the time they ran: the cores are ours, go on.
 //           Otherwise: try
-//   trial   half the threads (at least one) for one window, and keep
-//   hold    whichever of the two windows did more work per wall second, for
-//           `hold` windows (doubling, up to `maxHold`, while the choice
+//   trial   half the threads (at least one) for one window, then
+//   check   all of them for one more, and
+//   hold    half the threads where their window did `margin` times the work
+//           per wall second of the two windows beside it (their mean: a flow
+//           whose cost per step drifts does not decide), else all of them,
+//           for `hold` windows (doubling, up to `maxHold`, while the choice
 //           stays the same), then watch again.
 //
 // Every result of the solver is bitwise the same for any thread count, so
@@ -36,9 +40,11 @@ public:
         bool valid = false;
     };
     struct Settings {
-        double window = 1.0;    // s of wall time a window lasts at least
+        double window = 2.0;    // s of wall time a trial, check or hold window lasts at least (a busy machine's rate is noisy)
+        double watchWindow = 0.5;  // s a watch window lasts at least (it looks for waiting; a short run can still react)
         long minSteps = 10;     // steps a window holds at least
         double busyWait = 0.1;  // run-queue delay per CPU second that means other work competes
+        double margin = 1.05;   // how much faster half the threads must be to be chosen
         int hold = 8;           // windows a choice is kept before watching again
         int maxHold = 64;
     };
@@ -66,7 +72,7 @@ public:
     double wallFewer() const { return wallFewer_; }
 
 private:
-    enum class Phase { watch, trial, hold };
+    enum class Phase { watch, trial, check, hold };
     void startWindow(double now);
     void endWindow(double now);
 
@@ -79,7 +85,7 @@ private:
     double windowStart_ = 0, work_ = 0;
     long steps_ = 0;
     CpuTimes cpuStart_;
-    double rateAll_ = 0;          // work per wall second of the last busy watch window
+    double rateAll_ = 0, rateHalf_ = 0;  // work per wall second of the last busy watch window, of the trial
     int held_ = 0, holdLength_ = 0, lastChoice_ = 0;
     std::string message_;
     double wallTotal_ = 0, wallFewer_ = 0;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <vector>
 
@@ -17,12 +18,14 @@ using msph::ThreadTuner;
 struct Machine {
     std::map<int, double> stepTime;  // s per step on that many threads
     double waitPerRun = 0;           // run-queue delay per CPU second
+    double drift = 1;                // the step's cost is multiplied by this every second (a flow that changes)
     double now = 0, run = 1, wait = 0;  // a process has run before it tunes
     bool schedstats = true;
 
     ThreadTuner tuner(int maxThreads) {
         ThreadTuner::Settings s;
         s.window = 1.0;
+        s.watchWindow = 1.0;
         s.minSteps = 10;
         s.hold = 4;
         s.maxHold = 16;
@@ -34,7 +37,7 @@ struct Machine {
         std::vector<int> threads;
         for (const double end = now + seconds; now < end;) {
             const int n = t.threads();
-            const double dt = stepTime.at(n);
+            const double dt = stepTime.at(n) * std::pow(drift, now);
             now += dt;
             run += n * dt;
             wait += waitPerRun * n * dt;
@@ -68,13 +71,13 @@ TEST(ThreadTuner, RunsOnOneThreadWhereTheBusyCoresMakeOneFaster) {
     m.waitPerRun = 0.8;  // two threads sharing two cores with two other processes
     ThreadTuner t = m.tuner(2);
     const std::vector<int> threads = m.steps(t, 200);
-    // watch (1 s on two), trial (1 s on one), then holds of 4, 8, 16, 16... windows on one,
-    // each followed by a watch window on two and a trial on one
-    EXPECT_GT(shareOn(threads, 1), 0.85);
-    EXPECT_LT(shareOn(threads, 1), 0.98) << "it must look again at two threads now and then";
+    // watch (1 s on two), trial (1 s on one), check (1 s on two), then holds of 4, 8, 16, 16...
+    // windows on one, each followed by a watch window on two, a trial on one and a check on two
+    EXPECT_GT(shareOn(threads, 1), 0.8);
+    EXPECT_LT(shareOn(threads, 1), 0.95) << "it must look again at two threads now and then";
     EXPECT_NE(t.takeMessage().find("Threads: 1"), std::string::npos);
     EXPECT_EQ(t.takeMessage(), "") << "a message is given once";
-    EXPECT_GT(t.wallFewer(), 0.85 * t.wallTuned());
+    EXPECT_GT(t.wallFewer(), 0.8 * t.wallTuned());
 }
 
 TEST(ThreadTuner, KeepsEveryThreadWhereTheyAreFasterThoughTheCoresAreBusy) {
@@ -97,6 +100,19 @@ TEST(ThreadTuner, GoesBackToEveryThreadWhenTheOtherWorkEnds) {
     // at most one hold (16 windows) and a trial before watching sees the cores free
     EXPECT_GT(shareOn(later, 2), 0.75);
     EXPECT_EQ(t.threads(), 2);
+}
+
+TEST(ThreadTuner, ACostPerStepThatFallsDoesNotDecide) {
+    // both thread counts equally fast, each step 10% cheaper than a second before: the trial's
+    // window does 11% more work per second than the one before it, but no more than the mean
+    // of the windows before and after it
+    Machine m{{{1, 0.04}, {2, 0.04}}};
+    m.waitPerRun = 0.8;
+    m.drift = 0.9;
+    ThreadTuner t = m.tuner(2);
+    const std::vector<int> threads = m.steps(t, 30);
+    EXPECT_GT(shareOn(threads, 2), 0.8);
+    EXPECT_EQ(t.takeMessage(), "");
 }
 
 TEST(ThreadTuner, HalvesTheThreadsOnALargerMachine) {
