@@ -358,9 +358,9 @@ void SphSolver<dim>::run() {
     while (!atEnd()) {
         if (!advance()) return;  // stopped by stopAt or a signal, which said so
         if (threadTuner_) {
-            const int threads = threadTuner_->threads();
-            if (threadTuner_->afterStep(static_cast<double>(P_.size())) != threads)
-                omp_set_num_threads(threadTuner_->threads());
+            const int before = threadTuner_->threads();
+            if (const int now = threadTuner_->afterStep(static_cast<double>(P_.size())); now != before)
+                omp_set_num_threads(now);
             if (const std::string line = threadTuner_->takeMessage(); !line.empty()) std::cout << line << std::endl;
         }
     }

@@ -57,8 +57,7 @@ double shareOn(const std::vector<int>& threads, int n) {
 }  // namespace
 
 TEST(ThreadTuner, KeepsEveryThreadWhileTheCoresAreFree) {
-    Machine m{{{1, 0.02}, {2, 0.05}}};  // even where one thread would be faster: nothing competes
-    m.waitPerRun = 0.02;
+    Machine m{{{1, 0.02}, {2, 0.05}}, 0.02};  // even where one thread would be faster: nothing competes
     ThreadTuner t = m.tuner(2);
     ASSERT_TRUE(t.active());
     EXPECT_EQ(shareOn(m.steps(t, 100), 2), 1.0);
@@ -67,8 +66,7 @@ TEST(ThreadTuner, KeepsEveryThreadWhileTheCoresAreFree) {
 }
 
 TEST(ThreadTuner, RunsOnOneThreadWhereTheBusyCoresMakeOneFaster) {
-    Machine m{{{1, 0.02}, {2, 0.04}}};
-    m.waitPerRun = 0.8;  // two threads sharing two cores with two other processes
+    Machine m{{{1, 0.02}, {2, 0.04}}, 0.8};  // two threads sharing two cores with two other processes
     ThreadTuner t = m.tuner(2);
     const std::vector<int> threads = m.steps(t, 200);
     // watch (1 s on two), trial (1 s on one), check (1 s on two), then holds of 4, 8, 16, 16...
@@ -81,8 +79,7 @@ TEST(ThreadTuner, RunsOnOneThreadWhereTheBusyCoresMakeOneFaster) {
 }
 
 TEST(ThreadTuner, KeepsEveryThreadWhereTheyAreFasterThoughTheCoresAreBusy) {
-    Machine m{{{1, 0.05}, {2, 0.03}}};
-    m.waitPerRun = 0.8;
+    Machine m{{{1, 0.05}, {2, 0.03}}, 0.8};
     ThreadTuner t = m.tuner(2);
     const std::vector<int> threads = m.steps(t, 200);
     EXPECT_GT(shareOn(threads, 2), 0.85);
@@ -90,8 +87,7 @@ TEST(ThreadTuner, KeepsEveryThreadWhereTheyAreFasterThoughTheCoresAreBusy) {
 }
 
 TEST(ThreadTuner, GoesBackToEveryThreadWhenTheOtherWorkEnds) {
-    Machine m{{{1, 0.02}, {2, 0.04}}};
-    m.waitPerRun = 0.8;
+    Machine m{{{1, 0.02}, {2, 0.04}}, 0.8};
     ThreadTuner t = m.tuner(2);
     m.steps(t, 30);
     m.waitPerRun = 0;  // the other work ended: two threads are now faster
@@ -106,8 +102,7 @@ TEST(ThreadTuner, ACostPerStepThatFallsDoesNotDecide) {
     // both thread counts equally fast, each step 10% cheaper than a second before: the trial's
     // window does 11% more work per second than the one before it, but no more than the mean
     // of the windows before and after it
-    Machine m{{{1, 0.04}, {2, 0.04}}};
-    m.waitPerRun = 0.8;
+    Machine m{{{1, 0.04}, {2, 0.04}}, 0.8};
     m.drift = 0.9;
     ThreadTuner t = m.tuner(2);
     const std::vector<int> threads = m.steps(t, 30);
@@ -116,8 +111,7 @@ TEST(ThreadTuner, ACostPerStepThatFallsDoesNotDecide) {
 }
 
 TEST(ThreadTuner, HalvesTheThreadsOnALargerMachine) {
-    Machine m{{{4, 0.02}, {8, 0.04}}};
-    m.waitPerRun = 0.5;
+    Machine m{{{4, 0.02}, {8, 0.04}}, 0.5};
     ThreadTuner t = m.tuner(8);
     const std::vector<int> threads = m.steps(t, 100);
     EXPECT_GT(shareOn(threads, 4), 0.8);
@@ -126,8 +120,7 @@ TEST(ThreadTuner, HalvesTheThreadsOnALargerMachine) {
 
 TEST(ThreadTuner, WaitsForAWholeWindowOfSteps) {
     // steps of 0.5 s: a window needs 10 of them (5 s), not 1 s
-    Machine m{{{1, 0.25}, {2, 0.5}}};
-    m.waitPerRun = 0.8;
+    Machine m{{{1, 0.25}, {2, 0.5}}, 0.8};
     ThreadTuner t = m.tuner(2);
     const std::vector<int> threads = m.steps(t, 4.9);
     EXPECT_EQ(shareOn(threads, 2), 1.0);
@@ -136,8 +129,7 @@ TEST(ThreadTuner, WaitsForAWholeWindowOfSteps) {
 }
 
 TEST(ThreadTuner, StaysOffWithoutRunQueueDelaysOrASecondThread) {
-    Machine m{{{1, 0.02}, {2, 0.04}}};
-    m.waitPerRun = 0.8;
+    Machine m{{{1, 0.02}, {2, 0.04}}, 0.8};
     m.schedstats = false;
     EXPECT_FALSE(m.tuner(2).active());
     m.schedstats = true;
