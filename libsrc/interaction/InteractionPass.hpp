@@ -43,6 +43,12 @@ struct PassOutput {
     long fallbacks = 0;              // fluid particles whose moment matrix was ill-conditioned
 };
 
+//- What an evaluation produces: every rate, or only continuity's, d rho/dt and the transport
+//  velocity U (a time scheme's drift stage, which moves x and rho only). With `continuity` the pass
+//  writes neither du/dt nor the limits and skips what only momentum needs (the SPS stress, the
+//  pressure and viscous terms, the acoustic damper); what it writes is bitwise what `all` writes.
+enum class Rates { all, continuity };
+
 //- The right-hand side of one stage: a gather pass where the models need
 //  one (moment matrices, velocity gradient, smoothed velocity), then the fused
 //  interaction pass (continuity, pressure, viscosity, XSPH; Eqs. 8-9, 14-24).
@@ -50,7 +56,7 @@ template <int dim>
 class InteractionPass {
 public:
     virtual ~InteractionPass() = default;
-    virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out) = 0;
+    virtual void compute(const PassInput<dim>& in, PassOutput<dim>& out, Rates rates = Rates::all) = 0;
     //- Whether it builds moment matrices (and so can fall back to Shepard).
     virtual bool usesMomentMatrices() const { return false; }
     //- What it keeps per particle between its passes (h, C_a, U, stress) [bytes].

@@ -66,7 +66,7 @@ class SphPass final : public InteractionPass<dim> {
 public:
     SphPass(const SphSettings<dim>& s, const Dictionary& turbulence) : s_(s), viscosity_(turbulence, s.dx) {}
 
-    void compute(const PassInput<dim>& in, PassOutput<dim>& out) override {
+    void compute(const PassInput<dim>& in, PassOutput<dim>& out, Rates rates = Rates::all) override {
         const std::size_t n = in.particles.size();
         const bool varH = s_.variableH;
         h_.resize(varH ? n : 0);  // with constant h, h and 1/h are the settings' (hOf, invhOf)
@@ -91,6 +91,7 @@ public:
         sigma_.resize(n);
         qByRho2_.resize(s_.acousticDamper > 0 ? n : 0);
         if constexpr (!Corrected) xsph_.resize(n);
+        momentum_ = rates == Rates::all;
         if (s_.variableH) run<true>(in, out);
         else run<false>(in, out);
     }
@@ -139,15 +140,18 @@ private:
     template <bool VarH>
     void run(const PassInput<dim>& in, PassOutput<dim>& out) {
         out.limits.maxViscosity = viscosity_.nu();
+        out.fallbacks = 0;
         const bool diffusion = s_.densityDiffusion != SphSettings<dim>::Diffusion::none;
         if (s_.eachPairOnce) {
             if constexpr (Corrected) gather<VarH>(in, out);  // each particle's own C_a first
-            else if constexpr (needsGather) gatherOnce<VarH>(in, out);
-            if (s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
+            else if constexpr (needsGather)
+                if (momentum_) gatherOnce<VarH>(in, out);  // the SPS stress: momentum only
+            if (momentum_ && s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
             if (diffusion) fusedOnce<VarH, true>(in, out);
             else fusedOnce<VarH, false>(in, out);
             return;
         }
+        momentum_ = true;  // each pair twice (eachPairOnce false): every rate, whatever was asked
         if constexpr (needsGather) gather<VarH>(in, out);
         if (s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
         if (diffusion) fused<VarH, true>(in, out);
@@ -183,7 +187,6 @@ private:
 #pragma omp parallel for schedule(static) reduction(max : maxNu_t)
         for (std::size_t a = 0; a < n; ++a)
             if (P.type[a] == fluid) setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
-        out.fallbacks = 0;
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
@@ -267,6 +270,10 @@ private:
     //  Without the correction one evaluation of the pair term S_ab serves both particles; with it
     //  G_ab (C_a) and G_ba (C_b) are both formed once, and the viscous term, not antisymmetric with
     //  corrected gradients, is evaluated for each side. The corrected self term b = a is the owner's.
+    //  With continuity alone (Rates::continuity) each pair stops after its continuity terms (and
+    //  XSPH's). That is a branch at run time, the same compiled code for both: compiled apart,
+    //  GCC fused and vectorised the continuity terms otherwise where momentum did not share their
+    //  values (floating-point contraction), 1-4 ulp apart; this way they are bitwise the same.
     template <bool VarH, bool Diffusion>
     void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
         const auto& P = in.particles;
@@ -275,7 +282,14 @@ private:
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
-        const bool damper = s_.acousticDamper > 0;
+        const bool damper = s_.acousticDamper > 0, momentum = momentum_;
+        // momentum, opaque to the optimiser at each pair: GCC must not compile the loop twice, one
+        // copy for each value (loop unswitching), and then round each copy's continuity otherwise
+        const auto momentumHere = [momentum]() MSPH_INLINE {
+            bool m = momentum;
+            asm("" : "+r"(m));
+            return m;
+        };
         static const Tensor<dim> zero = Tensor<dim>::Zero();
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
@@ -303,7 +317,7 @@ private:
                 if (correctedA) C_a = C_[a];
                 // the self term: u_aa = 0 and the conservative forms cancel; the consistent pressure
                 // and the SPS stress remain
-                if (correctedA) {
+                if (momentum && correctedA) {
                     const auto k = kernelFor<VarH>(a, a, k0);
                     const Vector<dim> G_aa = (k.W(0) * invhOf<VarH>(a)) * C_a.timesTail(Vector<dim>::Zero());  // y = 0
                     if (!conservative) acc -= m_a * (2 * Prho_a) * G_aa;
@@ -345,6 +359,7 @@ private:
                                                     : Vector<dim>(-plain);
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
                     if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
+                    if (!momentumHere()) return;
                     if (conservative) {  // F_ab = V_a V_b D: du_a -= F / m_a = (m_b / (rho_a rho_b)) D, du_b += F / m_b
                         const Vector<dim> D = blended ? Vector<dim>(0.5 * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
                                                       : Vector<dim>(p_a * G_ab - p_b * G_ba);
@@ -373,22 +388,24 @@ private:
                     const double uG = u_ab.dot(plain);
                     if (ratesA) drho += m_b * uG;
                     if (ratesB) out.drhodt[b] += m_a * uG;
-                    // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
-                    const double pressure = (conservative ? (p_a + p_b) / (rho_a * rho_b) : Prho_a + pByRho2_[b]) +
-                                            (damper ? Q_a + qByRho2_[b] : 0);  // + the acoustic damper
-                    Vector<dim> S = -pressure * plain;
-                    if (viscous)
-                        S += viscosity_.acceleration(
-                            PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, &T_ab});
-                    if (fluidA) addScaled(acc, m_b, S);
-                    if (fluidB) addScaled(out.dudt[b], -m_a, S);
+                    if (momentumHere()) {
+                        // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
+                        const double pressure = (conservative ? (p_a + p_b) / (rho_a * rho_b) : Prho_a + pByRho2_[b]) +
+                                                (damper ? Q_a + qByRho2_[b] : 0);  // + the acoustic damper
+                        Vector<dim> S = -pressure * plain;
+                        if (viscous)
+                            S += viscosity_.acceleration(
+                                PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, &T_ab});
+                        if (fluidA) addScaled(acc, m_b, S);
+                        if (fluidB) addScaled(out.dudt[b], -m_a, S);
+                    }
                     if (fluidA && fluidB) {  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
                         const Vector<dim> X = (2 * invRhoSum * k.W(q)) * u_ab;
                         addScaled(xsph, -m_b, X);
                         addScaled(xsph_[b], m_a, X);
                     }
                 }
-                if (backstop2 > 0 && fluidA != fluidB && r2 < backstop2 && r2 > 0) {
+                if (backstop2 > 0 && fluidA != fluidB && r2 < backstop2 && r2 > 0 && momentumHere()) {
                     const double q2 = backstop2 / r2;  // (r0/r)^2; pushes the fluid particle off the wall one
                     const Vector<dim> push = (c02 * (q2 * q2 - q2) / r2) * x_ab;
                     if (fluidA) acc += push;
@@ -404,6 +421,15 @@ private:
                 if constexpr (!Corrected) xsph_[a] += xsph;
             }
         });
+        if (!momentum) {
+#pragma omp parallel for schedule(static)
+            for (std::size_t a = 0; a < n; ++a) {
+                if (P.type[a] != fluid) out.U[a] = P.u[a];
+                else if constexpr (Corrected) out.U[a] = Uc_[a];
+                else out.U[a] = P.u[a] + epsilon * xsph_[a];
+            }
+            return;
+        }
         double dtCFL = 1e300, maxForce = 0;
 #pragma omp parallel for schedule(static) reduction(min : dtCFL) reduction(max : maxForce)
         for (std::size_t a = 0; a < n; ++a) {
@@ -534,6 +560,7 @@ private:
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
+
     //- The corrected G_ab = W (C_a p_ab)_{1..d} / h_a from C_a (the owner's, held by the caller, or C_[a]).
     MSPH_INLINE static Vector<dim> correctedGradient(const SymmetricMoments<dim>& C_a, double invh_a, const Vector<dim>& x_ab, double W) {
         return (W * invh_a) * C_a.timesTail(Vector<dim>(-x_ab * invh_a));
@@ -661,6 +688,7 @@ private:
 
     SphSettings<dim> s_;
     Viscosity viscosity_;
+    bool momentum_ = true;                    // this evaluation's Rates: all (true) or continuity only
     std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a (variable h only), p_a / rho_a^2
     std::vector<double> qByRho2_;             // the acoustic damper's q_a / rho_a^2 (with the damper only)
     double invh0_ = 0;                        // 1/h of the settings

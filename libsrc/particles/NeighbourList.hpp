@@ -106,9 +106,12 @@ public:
     }
 
     //- Call f(b) for every b listed for a that comes after a in (cell,
-    //  index) order: over all a, every listed pair exactly once.
+    //  index) order: over all a, every listed pair exactly once. Flattened:
+    //  everything f calls is inlined into the loop (GCC otherwise inlines
+    //  Eigen's small operations only while its budget for the translation
+    //  unit lasts, and a call per pair is slow: build.pairLoopsInlined).
     template <class F>
-    void forEachUpper(std::size_t a, F&& f) const {
+    __attribute__((flatten)) void forEachUpper(std::size_t a, F&& f) const {
         decode(entries(a), upper_[a], end_[a], a, f);
     }
 

@@ -33,8 +33,9 @@ public:
     virtual ParticleSet<dim>& particles() = 0;
     //- The rates at the current particle state (boundary pre-pass, equation
     //  of state, interaction passes). The reference stays valid until the
-    //  next call.
-    virtual const PassOutput<dim>& evaluate() = 0;
+    //  next call. With Rates::continuity only d rho/dt and U are produced
+    //  (bitwise as with Rates::all); du/dt and the limits are undefined.
+    virtual const PassOutput<dim>& evaluate(Rates rates = Rates::all) = 0;
     //- After every update of the state: the boundary model's correction.
     virtual void correct() = 0;
 };

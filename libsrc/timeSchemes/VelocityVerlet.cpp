@@ -33,7 +33,7 @@ double VelocityVerlet<dim>::step(TimeIntegrable<dim>& system, const std::functio
         P.x[a] = x0_[a] + 0.5 * dt * U_[a];
     }
     system.correct();
-    const PassOutput<dim>& drift = system.evaluate();
+    const PassOutput<dim>& drift = system.evaluate(Rates::continuity);  // D*, U* only: F comes at n+1
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a) {
         P.rho[a] = rho0_[a] + dt * drift.drhodt[a];

@@ -166,10 +166,10 @@ void SphSolver<dim>::updateEquationOfState() {
 }
 
 template <int dim>
-const PassOutput<dim>& SphSolver<dim>::evaluate() {
+const PassOutput<dim>& SphSolver<dim>::evaluate(Rates rates) {
     updateNeighbours(false);
     updateEquationOfState();
-    pass_->compute(PassInput<dim>{P_, p_, c_, neighbours_}, rates_);
+    pass_->compute(PassInput<dim>{P_, p_, c_, neighbours_}, rates_, rates);
     fallbacks_ += rates_.fallbacks;
     return rates_;
 }

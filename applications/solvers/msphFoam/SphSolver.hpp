@@ -64,7 +64,7 @@ public:
 
     // TimeIntegrable
     ParticleSet<dim>& particles() override { return P_; }
-    const PassOutput<dim>& evaluate() override;
+    const PassOutput<dim>& evaluate(Rates rates = Rates::all) override;
     void correct() override { boundary_->correct(P_); }
 
 private:

@@ -5,7 +5,9 @@
 // eachPairOnce false) to round-off, for every viscosity model, both momentum
 // forms, density diffusion, the acoustic damper, variable h, free-slip walls with the backstop,
 // and boundaries with and without continuity, without and with the kernel
-// correction (each momentum form). And the list behind it: every
+// correction (each momentum form). An evaluation of continuity alone
+// (Rates::continuity, a drift stage) writes bitwise the d rho/dt and U of the
+// whole one, for every one of those settings. And the list behind it: every
 // listed pair appears exactly once among the owners' upper neighbours, in
 // the owner's slab or the next one.
 #include "particles/ParticleGenerators.hpp"
@@ -67,7 +69,8 @@ struct Box {
         long fallbacks;
     };
 
-    Rates run(const std::string& model, bool once, const std::string& correction = "none") {
+    Rates run(const std::string& model, bool once, const std::string& correction = "none",
+              msph::Rates what = msph::Rates::all) {
         const std::size_t n = P.size();
         Rates r{std::vector<double>(n, 7.0), std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)),
                 std::vector<Vector<dim>>(n, Vector<dim>::Constant(7)), {}, 0};
@@ -78,7 +81,7 @@ struct Box {
         EXPECT_NE(f, nullptr);
         auto pass = (*f)(s, turbulence);
         PassOutput<dim> out{r.drhodt, r.dudt, r.U};
-        pass->compute(PassInput<dim>{P, p, c, neighbours}, out);
+        pass->compute(PassInput<dim>{P, p, c, neighbours}, out, what);
         r.limits = out.limits;
         r.fallbacks = out.fallbacks;
         return r;
@@ -111,6 +114,13 @@ void sameAsGather(Box<dim>& box, const std::string& model, const std::string& wh
     EXPECT_NEAR(once.limits.dtCFL, gather.limits.dtCFL, 1e-14 * gather.limits.dtCFL) << where;
     EXPECT_NEAR(once.limits.maxForce, gather.limits.maxForce, 1e-12 * gather.limits.maxForce) << where;
     EXPECT_NEAR(once.limits.maxViscosity, gather.limits.maxViscosity, 1e-12 * gather.limits.maxViscosity) << where;
+    // continuity alone: the same d rho/dt and U to the last bit, and the same fall-backs
+    const auto continuity = box.run(model, true, correction, msph::Rates::continuity);
+    long differ = 0;
+    for (std::size_t a = 0; a < box.P.size(); ++a)
+        differ += continuity.drhodt[a] != once.drhodt[a] || continuity.U[a] != once.U[a];
+    EXPECT_EQ(differ, 0) << where << ": particles whose d rho/dt or U from continuity alone differ";
+    EXPECT_EQ(continuity.fallbacks, once.fallbacks) << where;
 }
 
 template <int dim>

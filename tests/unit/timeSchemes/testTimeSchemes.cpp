@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace msph;
 
@@ -30,9 +31,14 @@ public:
     long evaluations = 0;
 
     ParticleSet<2>& particles() override { return P; }
-    const PassOutput<2>& evaluate() override {
+    const PassOutput<2>& evaluate(Rates rates = Rates::all) override {
         ++evaluations;
         rhs(P, out);
+        if (rates == Rates::continuity) {  // what such an evaluation leaves undefined: a scheme must not use it
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            for (auto& F_a : out.dudt) F_a.setConstant(nan);
+            out.limits = StepLimits{nan, nan, nan};
+        }
         return out;
     }
     void correct() override {}
