@@ -4,7 +4,9 @@
 // check), on a dam break from its release, for the four methods' settings as
 // tutorials/damBreak2D/<method> has them (system/msphSchemes,
 // constant/turbulenceProperties copied from there), about 1e4, 1e5 and 1e6
-// particles, 2D and 3D:
+// particles, 2D and 3D; `<method>/velocityVerlet` the same with
+// `timeScheme velocityVerlet;` (the wall tutorials' scheme) in place of the
+// tutorial's predictor-corrector:
 //   2D: the tutorial's column (a wide, 2a high, a = 0.05715 m) in its tank
 //       (8a x 4a, 2 wall layers), dx = a / k;
 //   3D: a 0.6 m cube of water in a 1.6 x 0.6 x 1.0 m tank (tests/bench/damBreak3D),
@@ -90,10 +92,13 @@ SphSolver<dim>& damBreak(const std::string& method, int k) {
     c->key = key;
     c->dir = fs::temp_directory_path() / ("msphBenchStep-" + std::to_string(::getpid()));
     fs::remove_all(c->dir);
-    const fs::path tutorial = fs::path(MSPH_SOURCE_DIR) / "tutorials/damBreak2D" / method;
+    const std::size_t slash = method.find('/');  // <method>[/<timeScheme>]
+    const fs::path tutorial = fs::path(MSPH_SOURCE_DIR) / "tutorials/damBreak2D" / method.substr(0, slash);
     fs::create_directories(c->dir / "system");
     fs::create_directories(c->dir / "constant");
     fs::copy_file(tutorial / "system/msphSchemes", c->dir / "system/msphSchemes");
+    if (slash != std::string::npos)  // a later entry overrides the tutorial's
+        std::ofstream(c->dir / "system/msphSchemes", std::ios::app) << "\ntimeScheme " << method.substr(slash + 1) << ";\n";
     fs::copy_file(tutorial / "constant/turbulenceProperties", c->dir / "constant/turbulenceProperties");
     writeFile(c->dir / "system/controlDict",
               "libs (msphKernels msphCorrections msphBoundaries msphSampling);\nstartFrom startTime;\nstartTime 0;\n"
@@ -167,6 +172,10 @@ int main(int argc, char** argv) {
     for (const char* method : {"SPH", "SPH-T", "mSPH-T", "mSPH-T-K"}) {
         registerSteps(2, method, {64, 220, 700});
         registerSteps(3, method, {15, 38, 90});
+    }
+    for (const char* method : {"SPH/velocityVerlet", "SPH-T/velocityVerlet", "mSPH-T/velocityVerlet", "mSPH-T-K/velocityVerlet"}) {
+        registerSteps(2, method, {220});
+        registerSteps(3, method, {38});
     }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
