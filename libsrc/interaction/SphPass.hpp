@@ -560,7 +560,6 @@ private:
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
-
     //- The corrected G_ab = W (C_a p_ab)_{1..d} / h_a from C_a (the owner's, held by the caller, or C_[a]).
     MSPH_INLINE static Vector<dim> correctedGradient(const SymmetricMoments<dim>& C_a, double invh_a, const Vector<dim>& x_ab, double W) {
         return (W * invh_a) * C_a.timesTail(Vector<dim>(-x_ab * invh_a));
