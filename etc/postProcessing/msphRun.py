@@ -45,6 +45,12 @@ def run_status(case, app, environment, timeout=None):
     return rc, open(log_path).read()
 
 
+def ensemble_cfl(member):
+    """The CFL number of ensemble member i: the tutorials' 0.3, lowered by 2% per member (one run of an
+    impact is one sample: its peaks move with round-off)."""
+    return 0.3 * (1 - 0.02 * member)
+
+
 def run_case(case, environment):
     """blockParticles, then msphFoam, on CASE: None where both ran, else the failure's message
     (the text after 'error: ' in the log, or 'failed')."""

@@ -91,9 +91,9 @@ public:
         sigma_.resize(n);
         qByRho2_.resize(s_.acousticDamper > 0 ? n : 0);
         if constexpr (!Corrected) xsph_.resize(n);
-        momentum_ = rates == Rates::all;
-        if (s_.variableH) run<true>(in, out);
-        else run<false>(in, out);
+        const bool momentum = rates == Rates::all;
+        if (s_.variableH) run<true>(in, out, momentum);
+        else run<false>(in, out, momentum);
     }
 
     bool usesMomentMatrices() const override { return Corrected; }
@@ -137,21 +137,22 @@ private:
         maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
     }
 
+    //- Every rate, or (momentum false, Rates::continuity) d rho/dt and U alone; each pair twice
+    //  (eachPairOnce false) always gives every rate.
     template <bool VarH>
-    void run(const PassInput<dim>& in, PassOutput<dim>& out) {
+    void run(const PassInput<dim>& in, PassOutput<dim>& out, bool momentum) {
         out.limits.maxViscosity = viscosity_.nu();
         out.fallbacks = 0;
         const bool diffusion = s_.densityDiffusion != SphSettings<dim>::Diffusion::none;
         if (s_.eachPairOnce) {
             if constexpr (Corrected) gather<VarH>(in, out);  // each particle's own C_a first
             else if constexpr (needsGather)
-                if (momentum_) gatherOnce<VarH>(in, out);  // the SPS stress: momentum only
-            if (momentum_ && s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
-            if (diffusion) fusedOnce<VarH, true>(in, out);
-            else fusedOnce<VarH, false>(in, out);
+                if (momentum) gatherOnce<VarH>(in, out);  // the SPS stress: momentum only
+            if (momentum && s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
+            if (diffusion) fusedOnce<VarH, true>(in, out, momentum);
+            else fusedOnce<VarH, false>(in, out, momentum);
             return;
         }
-        momentum_ = true;  // each pair twice (eachPairOnce false): every rate, whatever was asked
         if constexpr (needsGather) gather<VarH>(in, out);
         if (s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
         if (diffusion) fused<VarH, true>(in, out);
@@ -275,14 +276,14 @@ private:
     //  GCC fused and vectorised the continuity terms otherwise where momentum did not share their
     //  values (floating-point contraction), 1-4 ulp apart; this way they are bitwise the same.
     template <bool VarH, bool Diffusion>
-    void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out) {
+    void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out, bool momentum) {
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
-        const bool damper = s_.acousticDamper > 0, momentum = momentum_;
+        const bool damper = s_.acousticDamper > 0;
         // momentum, opaque to the optimiser at each pair: GCC must not compile the loop twice, one
         // copy for each value (loop unswitching), and then round each copy's continuity otherwise
         const auto momentumHere = [momentum]() MSPH_INLINE {
@@ -421,13 +422,14 @@ private:
                 if constexpr (!Corrected) xsph_[a] += xsph;
             }
         });
+        // the transport velocity of fluid a: the smoothed U with the correction, else u + XSPH
+        const auto transport = [&](std::size_t a) -> Vector<dim> {
+            if constexpr (Corrected) return Uc_[a];
+            else return P.u[a] + epsilon * xsph_[a];
+        };
         if (!momentum) {
 #pragma omp parallel for schedule(static)
-            for (std::size_t a = 0; a < n; ++a) {
-                if (P.type[a] != fluid) out.U[a] = P.u[a];
-                else if constexpr (Corrected) out.U[a] = Uc_[a];
-                else out.U[a] = P.u[a] + epsilon * xsph_[a];
-            }
+            for (std::size_t a = 0; a < n; ++a) out.U[a] = P.type[a] == fluid ? transport(a) : P.u[a];
             return;
         }
         double dtCFL = 1e300, maxForce = 0;
@@ -437,8 +439,7 @@ private:
             if (fluidA || boundaryContinuity) dtCFL = std::min(dtCFL, hOf<VarH>(a) / (in.c[a] + sigma_[a]));
             if (fluidA) {
                 out.dudt[a] += s_.g;
-                if constexpr (Corrected) out.U[a] = Uc_[a];
-                else out.U[a] = P.u[a] + epsilon * xsph_[a];
+                out.U[a] = transport(a);
                 maxForce = std::max(maxForce, out.dudt[a].norm());
             } else {
                 out.U[a] = P.u[a];
@@ -687,7 +688,6 @@ private:
 
     SphSettings<dim> s_;
     Viscosity viscosity_;
-    bool momentum_ = true;                    // this evaluation's Rates: all (true) or continuity only
     std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a (variable h only), p_a / rho_a^2
     std::vector<double> qByRho2_;             // the acoustic damper's q_a / rho_a^2 (with the damper only)
     double invh0_ = 0;                        // 1/h of the settings
