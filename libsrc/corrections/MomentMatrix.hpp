@@ -197,15 +197,22 @@ private:
     std::vector<Block> w_, wm_, y_[dim], u_[dim];
 };
 
+//- The eigenvalues of the symmetric A, ascending (all NaN where the solver fails).
+template <int dim>
+inline MomentVector<dim> momentEigenvalues(const MomentMatrix<dim>& A) {
+    Eigen::SelfAdjointEigenSolver<MomentMatrix<dim>> eig;
+    if constexpr (dim == 2) eig.computeDirect(A, Eigen::EigenvaluesOnly);
+    else eig.compute(A, Eigen::EigenvaluesOnly);
+    if (eig.info() != Eigen::Success) return MomentVector<dim>::Constant(std::nan(""));
+    return eig.eigenvalues();
+}
+
 //- Whether the reciprocal condition number lambda_min / lambda_max of the
 //  symmetric A is at least minRcond, by its eigenvalues.
 template <int dim>
 inline bool wellConditioned(const MomentMatrix<dim>& A, double minRcond) {
-    Eigen::SelfAdjointEigenSolver<MomentMatrix<dim>> eig;
-    if constexpr (dim == 2) eig.computeDirect(A, Eigen::EigenvaluesOnly);
-    else eig.compute(A, Eigen::EigenvaluesOnly);
-    const auto& lambda = eig.eigenvalues();  // ascending
-    return eig.info() == Eigen::Success && lambda[dim] > 0 && lambda[0] >= minRcond * lambda[dim];
+    const MomentVector<dim> lambda = momentEigenvalues<dim>(A);
+    return lambda[dim] > 0 && lambda[0] >= minRcond * lambda[dim];
 }
 
 //- C = A^-1, or the Shepard fallback where the reciprocal condition number

@@ -1,5 +1,6 @@
 #include "SphSolver.hpp"
 
+#include "corrections/MomentMatrix.hpp"
 #include "particles/CaseSettings.hpp"
 #include "particles/LatticeStability.hpp"
 
@@ -97,6 +98,7 @@ void SphSolver<dim>::readSchemes(const Dictionary& d) {
     densityFilter_ = DensityFilter<dim>::New(s_, d);
     shifting_ = ParticleShifting<dim>::New(s_, d);
     scheme_ = TimeScheme<dim>::New(d);
+    kernel_ = SmoothingKernel::New(d, dim);
 }
 
 template <int dim>
@@ -221,7 +223,43 @@ std::string SphSolver<dim>::checkHealth() const {
         std::snprintf(buf, sizeof buf,
                       "out of the domain: fluid particle %lld%s left the domain (crossed a wall?) along component %d",
                       id, at, what - 3);
-    return buf;
+    return what == 2 ? buf + momentDiagnosis(a) : std::string(buf);
+}
+
+template <int dim>
+std::string SphSolver<dim>::momentDiagnosis(std::size_t a) const {
+    if (!pass_->usesMomentMatrices()) return {};
+    // A_a as the pass forms it (SphPass::gather: b all, self included, p scaled by h_a), over every
+    // particle: the neighbour list need not hold a particle that has just blown up
+    const auto hOf = [&](std::size_t b) { return s_.variableH ? s_.smoothingLength(P_.rho[b]) : s_.h; };
+    const double invh_a = 1 / hOf(a);
+    SymmetricMoments<dim> A;
+    int count = 0;
+    for (std::size_t b = 0; b < P_.size(); ++b) {
+        const Vector<dim> x_ab = P_.x[a] - P_.x[b];
+        const double h_ab = 0.5 * (hOf(a) + hOf(b)), r = x_ab.norm();
+        if (!(r < kernel_->support() * h_ab)) continue;
+        A.addOuter(P_.m[b] / P_.rho[b] * kernel_->W(r, h_ab), momentVector<dim>(x_ab, invh_a));
+        ++count;
+    }
+    const MomentVector<dim> lambda = momentEigenvalues<dim>(A.full());
+    const double rcond = lambda[dim] > 0 ? lambda[0] / lambda[dim] : 0;
+    const bool corrected = wellConditioned<dim>(A.full(), s_.minReciprocalCondition);
+    char buf[480];
+    std::snprintf(buf, sizeof buf, "; its moment matrix has the reciprocal condition number %.3g over %d neighbours (%s)",
+                  rcond, count, corrected ? "corrected" : "Shepard fall-back");
+    std::string text = buf;
+    // measured (README, Stability): below about 0.05 the corrected gradient's sum h sum_b V_b |G_ab| grows
+    // to several times the lattice's, a mode far faster than the time step follows
+    if (corrected && rcond < 0.05) {
+        std::snprintf(buf, sizeof buf,
+                      ": a neighbourhood this lopsided makes the corrected gradient several times the lattice's, "
+                      "too stiff for the time step; raise completenessCoeffs { minReciprocalCondition %g; } "
+                      "(the tutorials: 0.1)",
+                      s_.minReciprocalCondition);
+        text += buf;
+    }
+    return text;
 }
 
 template <int dim>

@@ -84,6 +84,9 @@ private:
     void updateEquationOfState();
     double chooseDeltaT(const StepLimits& limits, double target) const;
     std::string checkHealth() const;
+    //- For a corrected case, what a density failure's particle a had of a neighbourhood: its moment
+    //  matrix's reciprocal condition number, and a hint where it was corrected that lopsided.
+    std::string momentDiagnosis(std::size_t a) const;
     //- The first axis along which x lies outside the domain, or -1.
     int outsideAlong(const Vector<dim>& x) const;
     //- With `domain { leaving escape; }`: removes the fluid particles outside
@@ -104,6 +107,7 @@ private:
     long escaped_ = 0;          // fluid particles removed so far in this run
 
     std::unique_ptr<InteractionPass<dim>> pass_;
+    std::unique_ptr<SmoothingKernel> kernel_;  // the case's kernel, for the health check's diagnosis
     std::unique_ptr<TimeScheme<dim>> scheme_;
     std::unique_ptr<BoundaryModel<dim>> boundary_;
     std::unique_ptr<DensityFilter<dim>> densityFilter_;
