@@ -131,6 +131,13 @@ private:
         else return s_.eta2;
     }
 
+    //- b, opaque to the optimiser where it is read: GCC must not compile a loop twice, one copy for
+    //  each value (loop unswitching), and then round the two copies' shared terms otherwise.
+    MSPH_INLINE static bool opaque(bool b) {
+        asm("" : "+r"(b));
+        return b;
+    }
+
     //- T_a = tau_a / rho_a^2 from grad u_a (stress() is tau / rho), and the largest eddy viscosity so far.
     void setStress(std::size_t a, const Tensor<dim>& gradU, double rho_a, double& maxNu_t) {
         T_[a] = (1 / rho_a) * viscosity_.stress(gradU);
@@ -145,7 +152,7 @@ private:
         out.fallbacks = 0;
         const bool diffusion = s_.densityDiffusion != SphSettings<dim>::Diffusion::none;
         if (s_.eachPairOnce) {
-            if constexpr (Corrected) gather<VarH>(in, out);  // each particle's own C_a first
+            if constexpr (Corrected) gather<VarH>(in, out, momentum);  // each particle's own C_a first
             else if constexpr (needsGather)
                 if (momentum) gatherOnce<VarH>(in, out);  // the SPS stress: momentum only
             if (momentum && s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
@@ -153,7 +160,7 @@ private:
             else fusedOnce<VarH, false>(in, out, momentum);
             return;
         }
-        if constexpr (needsGather) gather<VarH>(in, out);
+        if constexpr (needsGather) gather<VarH>(in, out, true);
         if (s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
         if (diffusion) fused<VarH, true>(in, out);
         else fused<VarH, false>(in, out);
@@ -284,13 +291,7 @@ private:
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
         const bool damper = s_.acousticDamper > 0;
-        // momentum, opaque to the optimiser at each pair: GCC must not compile the loop twice, one
-        // copy for each value (loop unswitching), and then round each copy's continuity otherwise
-        const auto momentumHere = [momentum]() MSPH_INLINE {
-            bool m = momentum;
-            asm("" : "+r"(m));
-            return m;
-        };
+        const auto momentumHere = [momentum]() MSPH_INLINE { return opaque(momentum); };
         static const Tensor<dim> zero = Tensor<dim>::Zero();
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
@@ -449,8 +450,10 @@ private:
         out.limits.maxForce = maxForce;
     }
 
+    //- C_a, the corrected U_a and (with stress true, for momentum) the SPS stress of every fluid a,
+    //  each particle over all its neighbours.
     template <bool VarH>
-    void gather(const PassInput<dim>& in, PassOutput<dim>& out) {
+    void gather(const PassInput<dim>& in, PassOutput<dim>& out, bool stress) {
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
@@ -544,11 +547,12 @@ private:
                     const bool ok = invertMoments<dim>(hood.moments(), C_[a], s_.minReciprocalCondition);
                     corrected_[a] = ok;
                     fallbacks += !ok;
+                    Uc_[a] = u_a + s_.xsphEpsilon * (hood.flux(true).transpose() * C_[a].col0());
                     if constexpr (Viscosity::needsStress) {
+                        if (!opaque(stress)) continue;  // continuity alone: no stress
                         if (ok) gradU = (C_[a].full() * hood.flux(false)).template bottomRows<dim>().transpose() * invh_a;
                         else plainVelocityGradient();
                     }
-                    Uc_[a] = u_a + s_.xsphEpsilon * (hood.flux(true).transpose() * C_[a].col0());
                 } else {
                     plainVelocityGradient();
                 }
