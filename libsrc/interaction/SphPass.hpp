@@ -354,8 +354,11 @@ private:
                     }
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 const bool viscous = !freeSlip || (fluidA && fluidB);  // free-slip walls exert no viscous force
-                if constexpr (Viscosity::needsStress)
-                    if (viscous) assignSum(T_ab, T_a, T_[b]);
+                // T_a + T_b, for momentum only (a continuity-only evaluation forms no stress)
+                const auto stressSum = [&]() MSPH_INLINE {
+                    if constexpr (Viscosity::needsStress)
+                        if (viscous) assignSum(T_ab, T_a, T_[b]);
+                };
                 if constexpr (Corrected) {
                     const double W = k.W(q);
                     const Vector<dim> G_ab = correctedA ? correctedGradient(C_a, invhOf<VarH>(a), x_ab, W) : plain;
@@ -364,6 +367,7 @@ private:
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
                     if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
                     if (!momentumHere()) return;
+                    stressSum();
                     if (conservative) {  // F_ab = V_a V_b D: du_a -= F / m_a = (m_b / (rho_a rho_b)) D, du_b += F / m_b
                         const Vector<dim> D = blended ? Vector<dim>(0.5 * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
                                                       : Vector<dim>(p_a * G_ab - p_b * G_ba);
@@ -393,6 +397,7 @@ private:
                     if (ratesA) drho += m_b * uG;
                     if (ratesB) out.drhodt[b] += m_a * uG;
                     if (momentumHere()) {
+                        stressSum();
                         // -(V_a V_b / m_a)(p_a + p_b) G_ab per unit m_b, or the paper's form
                         const double pressure = (conservative ? (p_a + p_b) / (rho_a * rho_b) : Prho_a + pByRho2_[b]) +
                                                 (damper ? Q_a + qByRho2_[b] : 0);  // + the acoustic damper
