@@ -500,19 +500,23 @@ private:
                 };
 
                 if constexpr (Corrected) {
-                    listed.clear();
-                    fluidB.clear();
+                    // room for every listed neighbour and a block more, so the fill needs no checks
+                    const std::size_t lanes = NeighbourhoodSums<dim>::lanes, room = in.neighbours.maxListed(a) + lanes;
+                    if (listed.size() < room) {
+                        listed.resize(room);
+                        fluidB.resize(room);
+                    }
+                    std::size_t count = 0;
                     in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
-                        listed.push_back(static_cast<std::uint32_t>(b));
-                        fluidB.push_back(P.type[b] == fluid);
+                        listed[count] = static_cast<std::uint32_t>(b);
+                        fluidB[count++] = P.type[b] == fluid;
                     });
-                    const std::size_t count = listed.size();
                     hood.resize(count);
                     // whole blocks: the last one's spare lanes evaluate a itself and pad() then zeroes
                     // them, so that the loop has no scalar remainder (2D lists are about 25 long)
-                    const std::size_t lanes = NeighbourhoodSums<dim>::lanes, padded = (count + lanes - 1) / lanes * lanes;
-                    listed.resize(padded, static_cast<std::uint32_t>(a));
-                    fluidB.resize(padded, 0.0);
+                    const std::size_t padded = (count + lanes - 1) / lanes * lanes;
+                    std::fill(listed.begin() + count, listed.begin() + padded, static_cast<std::uint32_t>(a));
+                    std::fill(fluidB.begin() + count, fluidB.begin() + padded, 0.0);
                     // per neighbour, vectorised over them: W beyond the support is 0 (the kernels
                     // are written with (.)_+), so the skin's candidates need no test
                     double* __restrict w = hood.w();

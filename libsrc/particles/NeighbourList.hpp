@@ -91,6 +91,9 @@ public:
         list(P);
     }
 
+    //- At least the number of particles forEach(a, f) calls f for (the words of a's list).
+    std::size_t maxListed(std::size_t a) const { return end_[a] - start_[a]; }
+
     //- Call f(b) for every b listed for a (a itself included where a is fluid).
     //  The caller tests the distance against the current support.
     template <class F>
