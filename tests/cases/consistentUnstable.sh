@@ -37,6 +37,11 @@ expectBlowUp() {
 }
 
 lopsided="reciprocal condition number [0-9.e-]* over [0-9]* neighbours (corrected): a neighbourhood this lopsided"
+# the start warns of a threshold that low, and only then
+warned() { grep -q "^Warning: completenessCoeffs { minReciprocalCondition" log.msphFoam; }
 expectBlowUp "consistent form, threshold 0.1" "reciprocal condition number" "momentumGradient consistent;"
+warned && fail "threshold 0.1: warned of a low threshold"
 expectBlowUp "conservative form, threshold 1e-3" "$lopsided" "momentumGradient conservative;" "completenessCoeffs { minReciprocalCondition 1e-3; }"
+warned || fail "threshold 1e-3: no warning at the start"
 expectBlowUp "stabilised form (the tutorial's), threshold 1e-3" "$lopsided" "completenessCoeffs { minReciprocalCondition 1e-3; }"
+warned || fail "threshold 1e-3: no warning at the start"

@@ -22,6 +22,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Measured (README, Stability, "The fall-back threshold"): below this reciprocal condition number the
+// corrected gradient's row sum h sum_b V_b |G_ab| reaches several times the lattice's (6-7.5x at
+// 0.001-0.01, at most 1.6x above 0.01 in the Kleefsman front), a mode faster than a CFL 0.3 step follows.
+constexpr double lopsidedCondition = 0.05;
+
 // Signals, seen by the loop after each step (a handler only sets a flag).
 volatile std::sig_atomic_t stopSignal = 0;   // SIGINT or SIGTERM received
 volatile std::sig_atomic_t writeNowSignal = 0;  // SIGUSR1 received
@@ -72,9 +77,19 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     s_.boundaryContinuity = boundary_->integratesDensity();
     s_.wallBackstop = boundary_->backstop();
     pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
-    latticeWarning_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"),
-                                     pressureForm(pass_->usesMomentMatrices(),
-                                                  schemes.getOrDefault<std::string>("momentumGradient", "consistent")));
+    warnings_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"),
+                               pressureForm(pass_->usesMomentMatrices(),
+                                            schemes.getOrDefault<std::string>("momentumGradient", "consistent")));
+    if (pass_->usesMomentMatrices() && s_.minReciprocalCondition < lopsidedCondition) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "Warning: completenessCoeffs { minReciprocalCondition %g; } (system/msphSchemes): the correction "
+                      "then takes neighbourhoods of a few particles on one side (a thin front, spray), whose corrected "
+                      "gradient is several times the lattice's and too stiff for a CFL 0.3 step (README, Stability); "
+                      "the tutorials use 0.1.",
+                      s_.minReciprocalCondition);
+        warnings_ += (warnings_.empty() ? "" : "\n") + std::string(buf);
+    }
 
     std::vector<double> pRead;
     P_ = readTimeDirectory<dim>(caseDir, runTime_.startName(), state_, &pRead);
@@ -249,9 +264,7 @@ std::string SphSolver<dim>::momentDiagnosis(std::size_t a) const {
     std::snprintf(buf, sizeof buf, "; its moment matrix has the reciprocal condition number %.3g over %d neighbours (%s)",
                   rcond, count, corrected ? "corrected" : "Shepard fall-back");
     std::string text = buf;
-    // measured (README, Stability): below about 0.05 the corrected gradient's sum h sum_b V_b |G_ab| grows
-    // to several times the lattice's, a mode far faster than the time step follows
-    if (corrected && rcond < 0.05) {
+    if (corrected && rcond < lopsidedCondition) {
         std::snprintf(buf, sizeof buf,
                       ": a neighbourhood this lopsided makes the corrected gradient several times the lattice's, "
                       "too stiff for the time step; raise completenessCoeffs { minReciprocalCondition %g; } "
@@ -388,7 +401,7 @@ void SphSolver<dim>::run() {
               << " boundary), dx = " << s_.dx << " m, h = " << s_.h << " m, c0 = " << s_.eos.c0
               << " m/s, threads = " << omp_get_max_threads()
               << (threadTuner_ ? " (fewer while other work competes for the cores; OMP_NUM_THREADS fixes it)" : "") << "\n"
-              << (latticeWarning_.empty() ? "" : latticeWarning_ + "\n")
+              << (warnings_.empty() ? "" : warnings_ + "\n")
               << "Starting time loop at t = " << state_.time << " s, end time " << runTime_.endTime() << " s\n"
               << std::flush;
     start();

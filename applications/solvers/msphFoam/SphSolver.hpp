@@ -101,7 +101,7 @@ private:
     Time runTime_;
     SphSettings<dim> s_;
     long logInterval_ = 100;
-    std::string latticeWarning_;  // the kernel does not hold the lattice at rest (LatticeStability.hpp)
+    std::string warnings_;  // printed at the start: the lattice (LatticeStability.hpp), the correction's threshold
     Vector<dim> domainMin_, domainMax_;
     bool escape_ = false;       // fluid leaving the domain is removed, not a failure
     long escaped_ = 0;          // fluid particles removed so far in this run
