@@ -45,8 +45,9 @@ struct PassOutput {
 
 //- What an evaluation produces: every rate, or only continuity's, d rho/dt and the transport
 //  velocity U (a time scheme's drift stage, which moves x and rho only). With `continuity` the pass
-//  writes neither du/dt nor the limits and skips what only momentum needs (the SPS stress, the
-//  pressure and viscous terms, the acoustic damper); what it writes is bitwise what `all` writes.
+//  writes neither du/dt nor the limits and skips what only they need (the SPS stress, also in the
+//  correction's gather; the pressure, viscous and time-step terms of each pair; the acoustic damper);
+//  what it writes is bitwise what `all` writes.
 enum class Rates { all, continuity };
 
 //- The right-hand side of one stage: a gather pass where the models need
