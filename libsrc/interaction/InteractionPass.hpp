@@ -46,7 +46,7 @@ struct PassOutput {
 //- What an evaluation produces: every rate, or only continuity's, d rho/dt and the transport
 //  velocity U (a time scheme's drift stage, which moves x and rho only). With `continuity` the pass
 //  writes neither du/dt nor the limits and skips what only they need (the SPS stress, also in the
-//  correction's gather; the pressure, viscous and time-step terms of each pair; the acoustic damper);
+//  correction's gather; the pressure and viscous terms of each pair; the acoustic damper);
 //  what it writes is bitwise what `all` writes.
 enum class Rates { all, continuity };
 

@@ -341,11 +341,9 @@ private:
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b], p_b = in.p[b];
                 const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
-                if (momentumHere()) {  // the time-step bound: with momentum only (the limits)
-                    const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
-                    if (ratesA) sigma = std::max(sigma, s);
-                    if (ratesB) sigma_[b] = std::max(sigma_[b], s);
-                }
+                const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
+                if (ratesA) sigma = std::max(sigma, s);
+                if (ratesB) sigma_[b] = std::max(sigma_[b], s);
                 if constexpr (Diffusion)
                     if (fluidA && fluidB && r2 > 0) {  // x_ab . grad_a W_ab = r dW/dr
                         const double d = diffusion * k.h * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) * r * dWdr * invR2eta2;
