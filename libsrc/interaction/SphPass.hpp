@@ -341,9 +341,17 @@ private:
                 const Vector<dim> u_ab = u_a - velocity(P, b);
                 const double m_b = P.m[b], rho_b = P.rho[b], p_b = in.p[b];
                 const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
+                // the time-step term, for the limits: with the correction its maxima are taken after the
+                // momentum check, so that a continuity-only evaluation skips them (3D mSPH-T-K's step 7%
+                // faster); without it here, since after the check standard SPH's 3D step measured 2-6%
+                // slower, not faster. s itself is formed here either way: formed after the check, it
+                // rounded otherwise in the predictor-corrector's corrected passes.
                 const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
-                if (ratesA) sigma = std::max(sigma, s);
-                if (ratesB) sigma_[b] = std::max(sigma_[b], s);
+                const auto timeStepTerm = [&]() MSPH_INLINE {
+                    if (ratesA) sigma = std::max(sigma, s);
+                    if (ratesB) sigma_[b] = std::max(sigma_[b], s);
+                };
+                if constexpr (!Corrected) timeStepTerm();
                 if constexpr (Diffusion)
                     if (fluidA && fluidB && r2 > 0) {  // x_ab . grad_a W_ab = r dW/dr
                         const double d = diffusion * k.h * ((rho_a - rho_b) - hydrostatic.dot(x_ab)) * r * dWdr * invR2eta2;
@@ -365,6 +373,7 @@ private:
                     if (ratesA) drho += m_b * u_ab.dot(G_ab);
                     if (ratesB) out.drhodt[b] -= m_a * u_ab.dot(G_ba);
                     if (!momentumHere()) return;
+                    timeStepTerm();
                     stressSum();
                     if (conservative) {  // F_ab = V_a V_b D: du_a -= F / m_a = (m_b / (rho_a rho_b)) D, du_b += F / m_b
                         const Vector<dim> D = blended ? Vector<dim>(0.5 * ((p_a * G_ab - p_b * G_ba) + (p_a + p_b) * plain))
