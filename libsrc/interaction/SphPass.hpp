@@ -342,10 +342,10 @@ private:
                 const double m_b = P.m[b], rho_b = P.rho[b], p_b = in.p[b];
                 const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
                 // the time-step term, for the limits: with the correction its maxima are taken after the
-                // momentum check, so that a continuity-only evaluation skips them (3D mSPH-T-K's step 7%
-                // faster); without it here, since after the check standard SPH's 3D step measured 2-6%
-                // slower, not faster. s itself is formed here either way: formed after the check, it
-                // rounded otherwise in the predictor-corrector's corrected passes.
+                // momentum check, so that a continuity-only evaluation skips them (with the stress skips,
+                // 3D mSPH-T-K's step 8% faster: README, Speed); without it here, since after the check
+                // standard SPH's 3D step measured no faster. s itself is formed here either way: formed
+                // after the check, it rounded otherwise in the predictor-corrector's corrected passes.
                 const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);
                 const auto timeStepTerm = [&]() MSPH_INLINE {
                     if (ratesA) sigma = std::max(sigma, s);
