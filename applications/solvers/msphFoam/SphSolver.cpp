@@ -259,7 +259,8 @@ std::string SphSolver<dim>::momentDiagnosis(std::size_t a) const {
     }
     const MomentVector<dim> lambda = momentEigenvalues<dim>(A.full());
     const double rcond = lambda[dim] > 0 ? lambda[0] / lambda[dim] : 0;
-    const bool corrected = wellConditioned<dim>(A.full(), s_.minReciprocalCondition);
+    SymmetricMoments<dim> C;  // the pass's own decision (SphPass::gather)
+    const bool corrected = invertMoments<dim>(A, C, s_.minReciprocalCondition);
     char buf[480];
     std::snprintf(buf, sizeof buf, "; its moment matrix has the reciprocal condition number %.3g over %d neighbours (%s)",
                   rcond, count, corrected ? "corrected" : "Shepard fall-back");
