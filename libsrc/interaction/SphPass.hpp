@@ -343,7 +343,7 @@ private:
                 const double invR2eta2 = 1 / (r2 + eta2For<VarH>(k));
                 // the time-step term, for the limits: with the correction its maxima are taken after the
                 // momentum check, so that a continuity-only evaluation skips them (with the stress skips,
-                // 3D mSPH-T-K's step 8% faster: README, Speed); without it here, since after the check
+                // 3D mSPH-T-K's step 8% faster: doc/speed.md); without it here, since after the check
                 // standard SPH's 3D step measured no faster. s itself is formed here either way: formed
                 // after the check, it rounded otherwise in the predictor-corrector's corrected passes.
                 const double s = std::abs(k.h * u_ab.dot(x_ab) * invR2eta2);

@@ -8,7 +8,7 @@
 // so continuity sees the half-step velocity. F^{n+1} (and the D, U of that
 // evaluation) is carried to the next step: two evaluations per step, the
 // first of continuity alone (Rates::continuity: no SPS stress, pressure or
-// viscous terms; 2026-12-20, README Speed). For
+// viscous terms; 2026-12-20, doc/speed.md). For
 // linear acoustics (D from u, F from rho) this is Stoermer-Verlet: |R| = 1
 // for omega dt < 2. Second order where F depends on x and rho; the viscous
 // part of F, taken at u^{n+1/2}, is first order. A "symplectic" scheme that

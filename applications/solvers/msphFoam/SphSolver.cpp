@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured (README, Stability, "The fall-back threshold"): below this reciprocal condition number the
+// Measured (doc/stability.md, "The fall-back threshold"): below this reciprocal condition number the
 // corrected gradient's row sum h sum_b V_b |G_ab| reaches several times the lattice's (6-7.5x at
 // 0.001-0.01, at most 1.6x above 0.01 in the Kleefsman front), a mode faster than a CFL 0.3 step follows.
 constexpr double lopsidedCondition = 0.05;

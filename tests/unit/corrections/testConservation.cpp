@@ -108,7 +108,7 @@ namespace {
 // The stabilised form (the mean of the conservative corrected force and
 // standard SPH's) with the corrected gradient in continuity is not exact:
 // half its force is the plain gradient's, whose work the corrected
-// continuity does not store (README.md, "Where mSPH-T-K's energy goes").
+// continuity does not store (doc/accuracy.md, "Where mSPH-T-K's energy goes").
 std::pair<double, double> pressurePowerBalance(const std::string& correction, Momentum momentum) {
     Patch<2> patch(14, 0.25, 7);
     patch.s.momentum = momentum;
