@@ -3,7 +3,9 @@
 
 The simulated series is a column of a function-object file (OpenFOAM layout,
 postProcessing/<name>/<startTime>/<field>, '#' header lines, then
-'time value value ...'), or any two-column file. The experimental file has
+'time value value ...'), or any two-column file. With '*' for the start time
+(quoted: 'postProcessing/probes/*/p') the files of a run that was continued
+are joined, the later start times superseding. The experimental file has
 '#' header lines, then 'time value ...' rows (--expColumn picks the value
 column). A nan sample (a probe with no fluid) is left out, or read as
 --dry's value (a dry pressure sensor reads 0). Both are put on the experiment's
@@ -25,6 +27,7 @@ Prints one line:  label: M = .. N = .. peak sim .. at .. exp .. at .. (err ..) i
 or with --peaks one line per peak:  label: peak i sim .. at .. exp .. at .. (error +.., time +..)
 """
 import argparse
+import glob
 import os
 import sys
 
@@ -35,7 +38,7 @@ class InputError(Exception):
     pass
 
 
-def read_columns(path, min_columns=2, layout="time value"):
+def _rows(path, min_columns, layout):
     """Rows of numbers after '#' lines; vectors '(x y)' become their components."""
     if not os.path.exists(path):
         raise InputError(f"{path}: no such file")
@@ -57,9 +60,40 @@ def read_columns(path, min_columns=2, layout="time value"):
                 raise InputError(f"{path}:{number}: expected {width} columns like the rows before, found {len(values)}")
             width = len(values)
             rows.append(values)
-    if len(rows) < 2:
+    return np.array(rows).reshape(len(rows), width or 0)
+
+
+def _start_time(path):
+    """The start-time directory a function-object file sits in, as a number (nan if it is not one)."""
+    try:
+        return float(os.path.basename(os.path.dirname(path)))
+    except ValueError:
+        return np.nan
+
+
+def read_columns(path, min_columns=2, layout="time value"):
+    """Rows of numbers after '#' lines; vectors '(x y)' become their components.
+    A path whose start-time directory is '*' (postProcessing/<name>/*/<field>) reads a run that was
+    continued: OpenFOAM's function objects write one directory per start time, and the files are
+    joined in time order, each one's rows kept up to the first time of the next (a continued run
+    supersedes what the run before it sampled after its restart time)."""
+    if "*" not in path:
+        files = [path]
+    else:
+        files = sorted(glob.glob(path), key=_start_time)
+        if not files:
+            raise InputError(f"{path}: no such file")
+    parts = [_rows(f, min_columns, layout) for f in files]
+    for f, data in zip(files[1:], parts[1:]):
+        if data.shape[1] not in (0, parts[0].shape[1]):
+            raise InputError(f"{f}: {data.shape[1]} columns where {files[0]} has {parts[0].shape[1]}")
+    kept = []
+    for k, data in enumerate(parts):
+        later = [d for d in parts[k + 1:] if len(d)]
+        kept.append(data[data[:, 0] < later[0][0, 0]] if later and len(data) else data)
+    data = np.vstack([d for d in kept if len(d)]) if any(len(d) for d in kept) else np.zeros((0, 0))
+    if len(data) < 2:
         raise InputError(f"{path}: fewer than two rows of data")
-    data = np.array(rows)
     if np.any(np.diff(data[:, 0]) <= 0):
         bad = int(np.argmax(np.diff(data[:, 0]) <= 0)) + 1
         raise InputError(f"{path}: the time column does not increase (data row {bad + 1})")

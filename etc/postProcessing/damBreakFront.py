@@ -24,11 +24,12 @@ G = 9.81
 
 
 def read_front(case):
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", "front", "*", "front.dat")),
-                   key=lambda f: float(os.path.basename(os.path.dirname(f))))
-    if not files:
+    if not glob.glob(os.path.join(case, "postProcessing", "front", "*", "front.dat")):
         sys.exit(f"damBreakFront: no postProcessing/front/*/front.dat in {case}")
-    data = np.vstack([np.loadtxt(f, comments="#", ndmin=2) for f in files])
+    try:  # every start time's file, joined (a continued run supersedes from its restart time)
+        data = compareExperiment.read_columns(os.path.join(case, "postProcessing", "front", "*", "front.dat"))
+    except compareExperiment.InputError as e:
+        sys.exit(f"damBreakFront: {e}")
     t, x = data[:, 0], data[:, 1]
     return t * np.sqrt(2 * G / A), x / A
 

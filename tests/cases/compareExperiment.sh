@@ -89,4 +89,44 @@ set -e
 [ "$rc" = 1 ] && head -n 1 err | grep -qF "compareExperiment: error: peaksTwoColumns.dat:2: expected at least 3 columns" &&
     ! grep -q Traceback err || fail "a peaks file with two columns: exit $rc, $(cat err)"
 echo "ok: peaks file with two columns -> $(head -n 1 err)"
+# a continued run: one directory per start time, joined in time order, the later start superseding
+# what the run before it sampled after its restart (and the command line takes the quoted '*')
+$PYTHON - <<'PY' || fail "joining the start times of a continued run"
+import os, sys
+import numpy as np
+sys.path.insert(0, os.path.join(os.environ["MSPH_PROJECT_DIR"], "etc", "postProcessing"))
+import compareExperiment as ce
+def write(path, t, v):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("# Probe 0 (0 0)\n#         Time\n")
+        for a, b in zip(t, v): f.write(f"{a} {b}\n")
+t1, t2 = np.arange(0, 1.0001, 0.1), np.arange(0.6, 2.0001, 0.1)   # stopped at 1.0, continued from 0.6
+write("pp/probe/0/p", t1, t1)
+write("pp/probe/0.6/p", t2, t2 + 10)
+write("pp/probe/1.5/p", [1.5], [99])                              # a continuation with one sample
+data = ce.read_columns("pp/probe/*/p")
+t, v = data[:, 0], data[:, 1]
+assert np.all(np.diff(t) > 0), t
+assert np.allclose(v[t < 0.55], t[t < 0.55]) and np.allclose(v[(t > 0.55) & (t < 1.45)], t[(t > 0.55) & (t < 1.45)] + 10), data
+assert v[-1] == 99 and t[-1] == 1.5, data
+assert ce.read_columns("pp/probe/0/p").shape == (11, 2)          # one start time: that file alone
+write("pq/probe/0/p", t1, t1)
+os.makedirs("pq/probe/0.6")
+with open("pq/probe/0.6/p", "w") as f: f.write("0.6 1 2\n0.7 1 2\n")
+try:
+    ce.read_columns("pq/probe/*/p")
+    raise SystemExit("columns that differ between start times were accepted")
+except ce.InputError as e:
+    assert "pq/probe/0.6/p: 3 columns where pq/probe/0/p has 2" in str(e), e
+PY
+$PYTHON - <<'PY'
+t = [i / 100 for i in range(201)]
+with open("expRamp.dat", "w") as f:
+    f.write("# t v\n")
+    for a in t: f.write(f"{a} {a + 10}\n")
+PY
+out=$($tool 'pp/probe/*/p' expRamp.dat --window 0.6:1.4) || fail "compareExperiment on joined start times: $out"
+echo "$out"
+echo "$out" | grep -qE 'N = 0\.000' || fail "joined start times against the same series: $out"
 echo "compareExperiment: all checks passed"

@@ -162,11 +162,11 @@ def still_water_3d(method, root, short, extra="", turbulence="", end=None, settl
         return r
     r["steps"], r["particles"], r["wall"], _ = msphRun.end_line(text)
     h = msphRun.smoothing_length(text)
-    noise = ce.read_columns(os.path.join(case, "postProcessing", "noise", "0", "deviation"))
+    noise = ce.read_columns(os.path.join(case, "postProcessing", "noise", "*", "deviation"))
     t = noise[:, 0]
     last = t >= 0.75 * t[-1]
     depth = float(np.mean(noise[last, 1]))
-    probe = ce.read_columns(os.path.join(case, "postProcessing", "bottom", "0", "p"))
+    probe = ce.read_columns(os.path.join(case, "postProcessing", "bottom", "*", "p"))
     r["probe"] = float(np.mean(probe[probe[:, 0] >= 0.75 * t[-1], 1])) / (RHO0 * G * (depth - h))
     r["speed"] = float(np.max(noise[:, 6])) / np.sqrt(G * d)
     r["interior"] = float(np.mean(noise[last, 2])) / (RHO0 * G * d)
