@@ -27,7 +27,6 @@ Prints one line:  label: M = .. N = .. peak sim .. at .. exp .. at .. (err ..) i
 or with --peaks one line per peak:  label: peak i sim .. at .. exp .. at .. (error +.., time +..)
 """
 import argparse
-import glob
 import os
 import sys
 
@@ -77,10 +76,14 @@ def read_columns(path, min_columns=2, layout="time value"):
     continued: OpenFOAM's function objects write one directory per start time, and the files are
     joined in time order, each one's rows kept up to the first time of the next (a continued run
     supersedes what the run before it sampled after its restart time)."""
-    if "*" not in path:
+    if os.path.basename(os.path.dirname(path)) != "*":
         files = [path]
-    else:
-        files = sorted(glob.glob(path), key=_start_time)
+    else:  # only the start-time directory is a wildcard: the case's own name may hold any character
+        root, field = os.path.dirname(os.path.dirname(path)), os.path.basename(path)
+        starts = os.listdir(root) if os.path.isdir(root) else []
+        files = sorted((os.path.join(root, d, field) for d in starts
+                        if os.path.isfile(os.path.join(root, d, field)) and not np.isnan(_start_time(os.path.join(root, d, field)))),
+                       key=_start_time)
         if not files:
             raise InputError(f"{path}: no such file")
     parts = [_rows(f, min_columns, layout) for f in files]
