@@ -32,6 +32,8 @@ import sys
 
 import numpy as np
 
+import msphRun  # beside this file: on the path of whoever imports or runs it
+
 
 class InputError(Exception):
     pass
@@ -62,14 +64,6 @@ def _rows(path, min_columns, layout):
     return np.array(rows).reshape(len(rows), width or 0)
 
 
-def _start_time(path):
-    """The start-time directory a function-object file sits in, as a number (nan if it is not one)."""
-    try:
-        return float(os.path.basename(os.path.dirname(path)))
-    except ValueError:
-        return np.nan
-
-
 def read_columns(path, min_columns=2, layout="time value"):
     """Rows of numbers after '#' lines; vectors '(x y)' become their components.
     A path whose start-time directory is '*' (postProcessing/<name>/*/<field>) reads a run that was
@@ -80,21 +74,16 @@ def read_columns(path, min_columns=2, layout="time value"):
         files = [path]
     else:  # only the start-time directory is a wildcard: the case's own name may hold any character
         root, field = os.path.dirname(os.path.dirname(path)), os.path.basename(path)
-        starts = os.listdir(root) if os.path.isdir(root) else []
-        files = sorted((os.path.join(root, d, field) for d in starts
-                        if os.path.isfile(os.path.join(root, d, field)) and not np.isnan(_start_time(os.path.join(root, d, field)))),
-                       key=_start_time)
+        starts = msphRun.time_names(root) if os.path.isdir(root) else []
+        files = [os.path.join(root, t, field) for t in starts if os.path.isfile(os.path.join(root, t, field))]
         if not files:
             raise InputError(f"{path}: no such file")
-    parts = [_rows(f, min_columns, layout) for f in files]
-    for f, data in zip(files[1:], parts[1:]):
-        if data.shape[1] not in (0, parts[0].shape[1]):
-            raise InputError(f"{f}: {data.shape[1]} columns where {files[0]} has {parts[0].shape[1]}")
-    kept = []
-    for k, data in enumerate(parts):
-        later = [d for d in parts[k + 1:] if len(d)]
-        kept.append(data[data[:, 0] < later[0][0, 0]] if later and len(data) else data)
-    data = np.vstack([d for d in kept if len(d)]) if any(len(d) for d in kept) else np.zeros((0, 0))
+    parts = [(f, d) for f in files if len(d := _rows(f, min_columns, layout))]
+    for f, d in parts[1:]:
+        if d.shape[1] != parts[0][1].shape[1]:
+            raise InputError(f"{f}: {d.shape[1]} columns where {parts[0][0]} has {parts[0][1].shape[1]}")
+    kept = [d[d[:, 0] < later[0, 0]] for (_, d), (_, later) in zip(parts, parts[1:])] + [d for _, d in parts[-1:]]
+    data = np.vstack(kept) if kept else np.zeros((0, 0))
     if len(data) < 2:
         raise InputError(f"{path}: fewer than two rows of data")
     if np.any(np.diff(data[:, 0]) <= 0):

@@ -10,7 +10,6 @@ Usage: damBreakFront.py [--no-plot] [--shift dT] [--out FILE.png] [CASE ...]
 (default: the current directory, the plot in CASE/front.png)
 """
 import argparse
-import glob
 import os
 import sys
 
@@ -24,8 +23,6 @@ G = 9.81
 
 
 def read_front(case):
-    if not glob.glob(os.path.join(case, "postProcessing", "front", "*", "front.dat")):
-        sys.exit(f"damBreakFront: no postProcessing/front/*/front.dat in {case}")
     try:  # every start time's file, joined (a continued run supersedes from its restart time)
         data = compareExperiment.read_columns(os.path.join(case, "postProcessing", "front", "*", "front.dat"))
     except compareExperiment.InputError as e:
