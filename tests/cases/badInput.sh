@@ -302,6 +302,7 @@ before=$(cat 0/particles/* | md5sum)
 expectError "settleParticles on fluid that flows" "the fluid flows rather than settles" "Nothing was written" settleParticles
 [ "$(cat 0/particles/* | md5sum)" = "$before" ] || fail "settleParticles refused, yet the start time's files changed"
 expectError "settleParticles -duration 0" "command line: -duration: must be positive" "" settleParticles -duration 0
+expectError "settleParticles -damping foo" "command line: -damping: kinetic or viscous, not 'foo'" "" settleParticles -damping foo
 
 fresh
 expectError "unknown option" "command line:" "-help" msphFoam -cse .

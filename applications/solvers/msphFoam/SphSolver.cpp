@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 #include <tuple>
 
 namespace msph {
@@ -405,7 +406,7 @@ double SphSolver<dim>::integrate(double target) {
 }
 
 template <int dim>
-typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double maxMove) {
+typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double maxMove, double damping) {
     prepare();
     // the start state by persistent id: a neighbour-list rebuild may re-sort the particles
     std::int64_t ids = 0;
@@ -431,9 +432,11 @@ typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double 
         ++state_.step;  // the density filter's cycle
         ++r.steps;
         if (const std::string problem = checkHealth(); !problem.empty()) fail(problem);
+        const double keep = std::exp(-damping * dt);  // 1 under kinetic damping
         double kinetic = 0, move = 0;  // summed in one order: the resets, and so the result, are the same for any thread count
         for (std::size_t a = 0; a < P_.size(); ++a) {
             if (P_.type[a] != fluid) continue;
+            P_.u[a] *= keep;
             kinetic += 0.5 * P_.m[a] * P_.u[a].squaredNorm();
             move = std::max(move, (P_.x[a] - xStart[P_.id[a]]).norm());
         }
@@ -442,7 +445,9 @@ typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double 
             fail("a fluid particle moved " + std::to_string(r.largestMove) + " m from its start, more than " +
                  std::to_string(maxMove) + " m: the fluid flows rather than settles (a column needs the gate it is "
                  "released from; settleParticles is for fluid at rest)");
-        if (kinetic < kineticBefore) {  // past a maximum: start again from rest, here
+        // under viscous damping the scheme's carried rates keep the velocities before the damping:
+        // an O(damping dt) change of the pseudo-dynamics, none of the state it settles to
+        if (damping == 0 && kinetic < kineticBefore) {  // past a maximum: start again from rest, here
             for (std::size_t a = 0; a < P_.size(); ++a)
                 if (P_.type[a] == fluid) P_.u[a].setZero();
             boundary_->correct(P_);
@@ -453,6 +458,7 @@ typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double 
             kinetic = 0;
         }
         kineticBefore = kinetic;
+        r.finalKinetic = kinetic;
     }
     for (std::size_t a = 0; a < P_.size(); ++a)
         if (P_.type[a] == fluid) P_.u[a] = uStart[P_.id[a]];
@@ -462,6 +468,24 @@ typename SphSolver<dim>::Settled SphSolver<dim>::settle(double duration, double 
     r.written = runTime_.timeName(start.time);
     write(false);
     return r;
+}
+
+template <int dim>
+double SphSolver<dim>::firstSloshingFrequency() const {
+    if (!(s_.g.norm() > 0) || P_.count(fluid) == 0) return 0;
+    const Vector<dim> down = s_.g.normalized();
+    double zLo = 1e300, zHi = -1e300;
+    Vector<dim> lo = Vector<dim>::Constant(1e300), hi = Vector<dim>::Constant(-1e300);  // across gravity
+    for (std::size_t a = 0; a < P_.size(); ++a)
+        if (P_.type[a] == fluid) {
+            const double z = P_.x[a].dot(down);
+            zLo = std::min(zLo, z);
+            zHi = std::max(zHi, z);
+            lo = lo.cwiseMin(P_.x[a] - z * down);
+            hi = hi.cwiseMax(P_.x[a] - z * down);
+        }
+    const double d = zHi - zLo + s_.dx, k = std::numbers::pi / ((hi - lo).maxCoeff() + s_.dx);
+    return std::sqrt(s_.g.norm() * k * std::tanh(k * d));
 }
 
 template <int dim>

@@ -60,17 +60,24 @@ public:
         double duration = 0;        // pseudo-time [s]
         long steps = 0, resets = 0; // steps, and kinetic-damping resets (the fluid's velocities zeroed)
         double firstPeak = 0, lastPeak = 0;  // the fluid's kinetic energy at the first and the last reset [J]
+        double finalKinetic = 0;    // the fluid's kinetic energy after the last step [J]
         double largestMove = 0;     // the largest fluid displacement [m]
         std::string written;        // the time directory written
     };
     //- Dynamic relaxation of the start state (settleParticles): the case's own scheme, models and
     //  time step for `duration` of pseudo-time with kinetic damping (every fluid velocity zeroed
-    //  whenever the fluid's kinetic energy has passed a maximum), then the initial velocities
+    //  whenever the fluid's kinetic energy has passed a maximum) where `damping` is 0, else with
+    //  viscous damping (every fluid velocity multiplied by exp(-damping dt) after each step, no
+    //  resets: critical for a mode of angular frequency damping / 2), then the initial velocities
     //  restored and the start time directory rewritten with the settled positions and densities;
     //  time, step count and function objects untouched. Throws FatalError, writing nothing, where
     //  a fluid particle moves more than `maxMove` (the fluid flows instead of settling) or the
     //  health check fails.
-    Settled settle(double duration, double maxMove);
+    Settled settle(double duration, double maxMove, double damping = 0);
+    //- omega_1 [1/s] of the first sloshing mode of a rectangular basin of the fluid's size,
+    //  omega_1^2 = |g| k tanh(k d), k = pi / L (L the largest side of the fluid's bounding box
+    //  across gravity, d its extent along gravity, each + dx); 0 without gravity or fluid.
+    double firstSloshingFrequency() const;
 
     //- Let run() choose the thread count while other work competes for the
     //  cores (core/ThreadTuner.hpp); msphFoam does where OMP_NUM_THREADS is unset.

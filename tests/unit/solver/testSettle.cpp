@@ -5,7 +5,10 @@
 // walls and the free surface, the water rings with the tank's acoustic modes, its top speed
 // over the first 0.3 s 1.28% of sqrt(g d) (measured; interior noise 1.4% of rho0 g d). Settled
 // first for 40 d / c0 of pseudo-time under kinetic damping, the same run reaches 0.41% (noise
-// 0.32%): the test requires below 0.6% and under half the unsettled run's. The settled state is
+// 0.32%), and for 8 / omega_1 under viscous damping at 2 omega_1 (settleParticles' default)
+// 0.47%: the test requires below 0.6% and under half the unsettled run's for each. (Over 0.3 s
+// the two are alike; the sloshing mode that kinetic damping leaves shows over seconds, in the 3D
+// tank of doc/stability.md.) The settled state is
 // written over the start directory, at rest, with no particle moved as far as dx. Fluid that
 // flows (a dam-break column without its gate) is refused and nothing is written. The settled
 // state is the same to the last bit on 1 and 2 threads.
@@ -19,6 +22,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 using namespace msph;
@@ -55,16 +59,24 @@ std::string contents(const std::string& file) {
     return s.str();
 }
 
+enum class Settling { none, kinetic, viscous };
+
 //- The top fluid speed over the 0.3 s run, settled first or not.
-double topSpeed(bool settle) {
+double topSpeed(Settling settle) {
     test::TempDir dir;
     writeTank(dir, "0.24 0.24");
     const Dictionary controlDict = test::prepareCase(dir);
-    if (settle) {
+    if (settle != Settling::none) {
         SphSolver<2> settler(dir.path(), controlDict);
-        const auto r = settler.settle(40 * 0.25 / 15.34, 0.01);
-        EXPECT_GT(r.resets, 0);
-        EXPECT_LT(r.lastPeak, 0.01 * r.firstPeak);  // the kinetic energy at rest is gone
+        const double omega = settler.firstSloshingFrequency();
+        const auto r = settle == Settling::kinetic ? settler.settle(40 * 0.25 / 15.34, 0.01)
+                                                   : settler.settle(8 / omega, 0.01, 2 * omega);
+        if (settle == Settling::kinetic) {
+            EXPECT_GT(r.resets, 0);
+            EXPECT_LT(r.lastPeak, 0.01 * r.firstPeak);  // the kinetic energy at rest is gone
+        } else {
+            EXPECT_EQ(r.resets, 0);
+        }
         EXPECT_LT(r.largestMove, 0.01);
         EXPECT_GT(r.largestMove, 0);
         TimeState state;
@@ -81,11 +93,23 @@ double topSpeed(bool settle) {
 
 TEST(Settle, SettledStillWaterStartsStill) {
     const double scale = std::sqrt(9.81 * 0.24);
-    const double raw = topSpeed(false), settled = topSpeed(true);
-    std::printf("still water 2D, mSPH-T-K, first 0.3 s: top speed %.4f sqrt(g d) from the lattice, %.4f settled\n",
-                raw / scale, settled / scale);
+    const double raw = topSpeed(Settling::none), settled = topSpeed(Settling::kinetic), viscous = topSpeed(Settling::viscous);
+    std::printf("still water 2D, mSPH-T-K, first 0.3 s: top speed %.4f sqrt(g d) from the lattice, %.4f settled "
+                "(kinetic damping), %.4f (viscous damping)\n", raw / scale, settled / scale, viscous / scale);
     EXPECT_LT(settled, 0.006 * scale);
     EXPECT_LT(settled, 0.5 * raw);
+    EXPECT_LT(viscous, 0.006 * scale);
+    EXPECT_LT(viscous, 0.5 * raw);
+}
+
+TEST(Settle, FirstSloshingFrequencyIsTheBasinsOfTheFluidsSize) {
+    // the 0.24 x 0.24 m water of the tank: particle centres 0.23 m apart along each axis, + dx
+    test::TempDir dir;
+    writeTank(dir, "0.24 0.24");
+    const Dictionary controlDict = test::prepareCase(dir);
+    SphSolver<2> solver(dir.path(), controlDict);
+    const double k = std::numbers::pi / 0.24;
+    EXPECT_NEAR(solver.firstSloshingFrequency(), std::sqrt(9.81 * k * std::tanh(k * 0.24)), 1e-9);
 }
 
 TEST(Settle, RefusesFluidThatFlows) {
