@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Stability stress tests of the four methods (SPH, SPH-T, mSPH-T, mSPH-T-K).
 
-  stillWater3D   a tank 0.24 x 0.24 m of water 0.24 m deep, dx = 0.02 m, 10 s (--short: 0.5 s,
-                 no blow-up and no fluid through a wall checked, the rest reported), with
-                 the settings of tutorials/damBreakWall2D/<method> (adami walls, 3 layers,
-                 velocityVerlet) with THREE_D's kernel (below): the floor probe
+  stillWater3D   a tank 0.24 x 0.24 m of water 0.24 m deep, dx = 0.02 m, 10 s from a start
+                 settled by settleParticles (--short: 0.5 s from the lattice, no blow-up and
+                 no fluid through a wall checked, the rest reported), with the settings of
+                 tutorials/damBreakWall2D/<method> (adami walls, 3 layers, velocityVerlet)
+                 with THREE_D's kernel (and THREE_D_CORRECTED for mSPH-T-K; below): the floor probe
                  against rho0 g (d - h) (it samples h above the floor face) within 3%, the
                  top speed below 1% of sqrt(g d), no fluid through a wall; the drift of the
                  total energy (kinetic + potential + the Tait equation's internal energy,
@@ -138,11 +139,18 @@ def energy(case, time, c0, g):
 # lattice at rest under pressure (the cubic spline does at no hdx in 3D: particles/LatticeStability.hpp; msphFoam
 # warns). --extra entries come after it and override it.
 THREE_D = "kernel wendlandC2;\nsmoothingLength { hdx 1.4; variable false; }\n"
+# and for the corrected method: hdx 1.45, where the lattice is stable for the stabilised corrected force, and
+# the fall-back threshold 0.2, which puts the free surface's top row (reciprocal condition number 0.109 on the
+# lattice) on Shepard: with the tutorials' 0.1 the corrected force on those lopsided neighbourhoods grows
+# (doc/stability.md, "mSPH-T-K's own growth").
+THREE_D_CORRECTED = "smoothingLength { hdx 1.45; variable false; }\ncompletenessCoeffs { minReciprocalCondition 0.2; }\n"
 
 
 def still_water_3d(method, root, short, extra="", turbulence="", end=None, settle=False):
     """extra: appended to the method's msphSchemes; turbulence: replaces its turbulenceProperties;
-    settle: settleParticles before the run."""
+    settle: settleParticles before the short run too (the full run always settles: still water from the
+    lattice rings with the tank's sound, 0.027-0.05 sqrt(g d) in the first 0.2 s)."""
+    settle = settle or not short
     d, L = 0.24, 0.24
     dx = 0.02
     end = end or (0.5 if short else 10)
@@ -155,7 +163,7 @@ def still_water_3d(method, root, short, extra="", turbulence="", end=None, settl
         f"endTime {end};\nwriteInterval {end / 4};\n",
         f"noise {{ type hydrostaticDeviation; writeInterval 0.01; }}\n"
         f"bottom {{ type probes; fields (p); probeLocations (({L / 2} {L / 2} 0)); writeInterval 0.01; }}\n",
-        THREE_D + extra, turbulence)
+        THREE_D + (THREE_D_CORRECTED if method == "mSPH-T-K" else "") + extra, turbulence)
     outcome, detail, text = run(case, settle)
     r = {"method": method, "outcome": outcome, "detail": detail, "case": case}
     if outcome != "ran":
@@ -314,7 +322,7 @@ def main():
     ap.add_argument("--extra", default="", help="stillWater3D: entries appended to each method's msphSchemes")
     ap.add_argument("--turbulence", default="", help="stillWater3D: the turbulenceProperties entries instead of the method's")
     ap.add_argument("--end", type=float, default=None, help="stillWater3D: the end time [s] (default 10, --short 0.5)")
-    ap.add_argument("--settle", action="store_true", help="stillWater3D: settleParticles before each run")
+    ap.add_argument("--settle", action="store_true", help="stillWater3D --short: settleParticles before each run (the full version always does)")
     a = ap.parse_args()
     if (a.extra or a.turbulence or a.end or a.settle) and a.test != "stillWater3D":
         ap.error("--extra, --turbulence, --end and --settle are for stillWater3D")
