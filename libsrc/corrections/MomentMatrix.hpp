@@ -98,10 +98,11 @@ struct SymmetricMoments {
 //- The correction gather's sums for one particle a, over its neighbours b:
 //    A_a = sum w_b p p^T,  N_a = sum w_b p u_ba^T,  M_a = sum w'_b p u_ba^T
 //  with p = [1, y], laid out across the neighbours: the caller writes, per
-//  neighbour k, the weights w and w', y and u_ba into the blocks of eight
+//  neighbour k, the weights w and w', y and u_ba into blocks of `lanes`
 //  (resize(), w(), y(), ...; the tail of the last block is zeroed by pad()),
-//  and the sums run over blocks with eight neighbours in each vector (GCC's
-//  vector extension, also Clang's; AVX-512 holds a block in one register).
+//  and the sums run over blocks with one neighbour in each lane (GCC's
+//  vector extension, also Clang's; a block is one register: eight lanes with
+//  AVX-512, four with AVX2).
 //  Every sum's accumulator is touched at a constant index only, so that they
 //  stay in registers; the kernel evaluation before them vectorises over the
 //  neighbours the same way (SphPass::gather). The same sums as Eigen's outer
@@ -109,10 +110,16 @@ struct SymmetricMoments {
 template <int dim>
 struct NeighbourhoodSums {
     static_assert(dim == 2 || dim == 3);
+    // a block is one vector register: eight doubles with AVX-512, four otherwise (with eight on
+    // AVX2 each block took two registers and the 3D flux's 24 accumulators spilled to the stack)
+#ifdef __AVX512F__
     static constexpr int lanes = 8, n = dim + 1;
+#else
+    static constexpr int lanes = 4, n = dim + 1;
+#endif
     using Block = double __attribute__((vector_size(lanes * sizeof(double))));
 
-    //- Room for k neighbours (blocks of eight); the contents are the caller's to write.
+    //- Room for k neighbours (whole blocks); the contents are the caller's to write.
     void resize(std::size_t k) {
         count_ = k;
         const std::size_t blocks = (k + lanes - 1) / lanes;
