@@ -235,12 +235,14 @@ inline bool wellConditioned(const MomentMatrix<dim>& A, double minRcond) {
 template <int dim>
 inline bool invertMoments(const SymmetricMoments<dim>& A, SymmetricMoments<dim>& C, double minRcond) {
     constexpr int n = dim + 1;
+    // det A and, where it is positive, C = A^-1 and |A|_F^2 |C|_F^2 (1 / r_F^2: neither a square
+    // root nor a second division on the particle's chain)
+    double det, normProduct = 0;
     if constexpr (dim == 2) {
         // the upper triangle: a b c / d e / f
         const double a = A.v[0], b = A.v[1], c = A.v[2], d = A.v[3], e = A.v[4], f = A.v[5];
         const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
-        const double det = a * c00 + b * c01 + c * c02;
-        bool ok = false;  // det <= 0 (or NaN): never corrected, as the eigenvalue test decides too
+        det = a * c00 + b * c01 + c * c02;
         if (det > 0) {
             const double r = 1 / det;
             C.v << c00 * r, c01 * r, c02 * r, (a * f - c * c) * r, (b * c - a * e) * r, (a * d - b * b) * r;
@@ -248,35 +250,27 @@ inline bool invertMoments(const SymmetricMoments<dim>& A, SymmetricMoments<dim>&
             const auto frobenius2 = [](const auto& v) MSPH_INLINE {
                 return v[0] * v[0] + v[3] * v[3] + v[5] * v[5] + 2 * (v[1] * v[1] + v[2] * v[2] + v[4] * v[4]);
             };
-            const double normProduct = frobenius2(A.v) * frobenius2(C.v), min2 = minRcond * minRcond;
-            const bool bounded = normProduct > 0 && !std::isnan(normProduct);
-            if (bounded && normProduct * min2 <= 1) ok = true;           // r_F >= minRcond
-            else if (bounded && normProduct * min2 > n * n) ok = false;  // n r_F < minRcond
-            else ok = wellConditioned<dim>(A.full(), minRcond);
+            normProduct = frobenius2(A.v) * frobenius2(C.v);
         }
-        if (ok) return true;
-        C.v.setZero();
-        C.v[0] = A.v[0] > 0 ? 1 / A.v[0] : 0;
-        return false;
+    } else {
+        const MomentMatrix<dim> Af = A.full();
+        MomentMatrix<dim> inv;  // adjugate / det, formed (with det, once) only where det != 0
+        bool invertible;
+        Af.computeInverseAndDetWithCheck(inv, det, invertible, 0.0);
+        if (det > 0) {
+            C.setFull(inv);
+            normProduct = Af.squaredNorm() * inv.squaredNorm();
+        }
     }
-    const MomentMatrix<dim> Af = A.full();
-    MomentMatrix<dim> inv;  // adjugate / det, formed (with det, once) only where det != 0
-    double det;
-    bool invertible;
-    Af.computeInverseAndDetWithCheck(inv, det, invertible, 0.0);
     bool ok = false;  // det <= 0 (or NaN): never corrected, as the eigenvalue test decides too
     if (det > 0) {
-        // 1 / r_F^2: neither a square root nor a second division on the particle's chain
-        const double normProduct = Af.squaredNorm() * inv.squaredNorm(), min2 = minRcond * minRcond;
+        const double min2 = minRcond * minRcond;
         const bool bounded = normProduct > 0 && !std::isnan(normProduct);
         if (bounded && normProduct * min2 <= 1) ok = true;           // r_F >= minRcond
         else if (bounded && normProduct * min2 > n * n) ok = false;  // n r_F < minRcond
-        else ok = wellConditioned<dim>(Af, minRcond);
+        else ok = wellConditioned<dim>(A.full(), minRcond);
     }
-    if (ok) {
-        C.setFull(inv);
-        return true;
-    }
+    if (ok) return true;
     C.v.setZero();
     C.v[0] = A.v[0] > 0 ? 1 / A.v[0] : 0;
     return false;
