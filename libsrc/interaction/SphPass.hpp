@@ -205,15 +205,7 @@ private:
                     Uc_[a] = u_a;
                     continue;
                 }
-                if (listed.size() < in.neighbours.maxListed(a)) {
-                    listed.resize(in.neighbours.maxListed(a));
-                    fluidB.resize(listed.size());
-                }
-                std::size_t count = 0;
-                in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
-                    listed[count] = static_cast<std::uint32_t>(b);
-                    fluidB[count++] = P.type[b] == fluid;
-                });
+                const std::size_t count = listNeighbours(in, a, 0, listed, fluidB);
                 // vectorised over the neighbours: W beyond the support is 0 (the kernels are written
                 // with (.)_+), and a itself adds u_aa = 0, so neither needs a test
                 const std::uint32_t* __restrict idx = listed.data();
@@ -246,6 +238,23 @@ private:
                 Uc_[a] = u_a + epsilon * xsph;
             }
         }
+    }
+
+    //- a's listed neighbours into `listed` and 1 for each fluid one into `fluidB` (a byte array does not
+    //  vectorise), both with room for `spare` entries more; returns how many were listed.
+    static std::size_t listNeighbours(const PassInput<dim>& in, std::size_t a, std::size_t spare,
+                                      std::vector<std::uint32_t>& listed, std::vector<double>& fluidB) {
+        const std::size_t room = in.neighbours.maxListed(a) + spare;
+        if (listed.size() < room) {
+            listed.resize(room);
+            fluidB.resize(room);
+        }
+        std::size_t count = 0;
+        in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
+            listed[count] = static_cast<std::uint32_t>(b);
+            fluidB[count++] = in.particles.type[b] == fluid;
+        });
+        return count;
     }
 
     //- The plain velocity gradient and the SPS stress, each pair once (uncorrected passes).
@@ -527,8 +536,7 @@ private:
         });
         // the transport velocity of fluid a: the smoothed U with the correction, else u + XSPH
         const auto transport = [&](std::size_t a) -> Vector<dim> {
-            if constexpr (Corrected) return Uc_[a];
-            else if constexpr (Transport) return Uc_[a];
+            if constexpr (Corrected || Transport) return Uc_[a];
             else return P.u[a] + epsilon * xsph_[a];
         };
         if (!momentum) {
@@ -596,17 +604,9 @@ private:
                 };
 
                 if constexpr (Corrected) {
-                    // room for every listed neighbour and a block more, so the fill needs no checks
-                    const std::size_t lanes = NeighbourhoodSums<dim>::lanes, room = in.neighbours.maxListed(a) + lanes;
-                    if (listed.size() < room) {
-                        listed.resize(room);
-                        fluidB.resize(room);
-                    }
-                    std::size_t count = 0;
-                    in.neighbours.forEach(a, [&](std::size_t b) MSPH_INLINE {
-                        listed[count] = static_cast<std::uint32_t>(b);
-                        fluidB[count++] = P.type[b] == fluid;
-                    });
+                    // room for a block more, so that the padding below needs no checks
+                    const std::size_t lanes = NeighbourhoodSums<dim>::lanes;
+                    const std::size_t count = listNeighbours(in, a, lanes, listed, fluidB);
                     hood.resize(count);
                     // whole blocks: the last one's spare lanes evaluate a itself and pad() then zeroes
                     // them, so that the loop has no scalar remainder (2D lists are about 25 long)
