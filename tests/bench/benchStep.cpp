@@ -28,6 +28,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -49,12 +50,20 @@ namespace {
 struct CachedCase {
     std::string key;
     fs::path dir;
-    virtual ~CachedCase() { fs::remove_all(dir); }
+    virtual ~CachedCase() {
+        std::error_code ec;  // a pair of cases (below) has no directory of its own
+        fs::remove_all(dir, ec);
+    }
 };
 
 template <int dim>
 struct DamBreak final : CachedCase {
     std::unique_ptr<SphSolver<dim>> solver;  // destroyed before the base removes its directory
+};
+
+template <int dim>
+struct CasePair final : CachedCase {
+    std::unique_ptr<DamBreak<dim>> method, reference;
 };
 
 std::unique_ptr<CachedCase> cached;
@@ -82,15 +91,12 @@ std::string blockParticlesDict(int k) {
     return d.str();
 }
 
-//- The solver of `method`'s dam break at resolution k, started (set up on first use).
+//- `method`'s dam break at resolution k in its own directory (`tag` tells two apart), started.
 template <int dim>
-SphSolver<dim>& damBreak(const std::string& method, int k) {
-    const std::string key = method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
-    if (cached && cached->key == key) return *static_cast<DamBreak<dim>&>(*cached).solver;
-    cached.reset();
+std::unique_ptr<DamBreak<dim>> setUp(const std::string& method, int k, const std::string& tag) {
     auto c = std::make_unique<DamBreak<dim>>();
-    c->key = key;
-    c->dir = fs::temp_directory_path() / ("msphBenchStep-" + std::to_string(::getpid()));
+    c->key = method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    c->dir = fs::temp_directory_path() / ("msphBenchStep-" + std::to_string(::getpid()) + tag);
     fs::remove_all(c->dir);
     const std::size_t slash = method.find('/');  // <method>[/<timeScheme>]
     const fs::path tutorial = fs::path(MSPH_SOURCE_DIR) / "tutorials/damBreak2D" / method.substr(0, slash);
@@ -115,6 +121,16 @@ SphSolver<dim>& damBreak(const std::string& method, int k) {
     loadLibraries(controlDict);
     c->solver = std::make_unique<SphSolver<dim>>(c->dir.string(), controlDict);
     c->solver->start();
+    return c;
+}
+
+//- The solver of `method`'s dam break at resolution k, started (set up on first use).
+template <int dim>
+SphSolver<dim>& damBreak(const std::string& method, int k) {
+    const std::string key = method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    if (cached && cached->key == key) return *static_cast<DamBreak<dim>&>(*cached).solver;
+    cached.reset();
+    auto c = setUp<dim>(method, k, "");
     SphSolver<dim>& solver = *c->solver;
     cached = std::move(c);
     return solver;
@@ -142,6 +158,53 @@ void step(benchmark::State& state, const std::string& method) {
     state.counters["t"] = solver->time();
 }
 
+//- One step of `method`, then one of standard SPH with the same time scheme, in turn, each timed:
+//  the time per step against SPH's as the counter `ratio` (the benchmark's own time is `method`'s).
+//  Taken in turn, the two see the same machine: this one's speed drifts by up to 1.5x from minute to
+//  minute, so that separate runs of the two compare two machines.
+template <int dim>
+void versusSph(benchmark::State& state, const std::string& method) {
+    const int k = static_cast<int>(state.range(0));
+    const std::size_t slash = method.find('/');
+    const std::string reference = "SPH" + (slash == std::string::npos ? std::string() : method.substr(slash));
+    const std::string key = "versus " + method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    if (!cached || cached->key != key) {
+        cached.reset();
+        auto c = std::make_unique<CasePair<dim>>();
+        c->key = key;
+        try {
+            c->method = setUp<dim>(method, k, "-method");
+            c->reference = setUp<dim>(reference, k, "-reference");
+        } catch (const std::exception& e) {
+            state.SkipWithError(e.what());
+            return;
+        }
+        cached = std::move(c);
+    }
+    auto& pair = static_cast<CasePair<dim>&>(*cached);
+    SphSolver<dim>& m = *pair.method->solver;
+    SphSolver<dim>& s = *pair.reference->solver;
+    using Clock = std::chrono::steady_clock;
+    double tMethod = 0, tReference = 0;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        const bool ranMethod = m.advance();
+        const auto t1 = Clock::now();
+        const bool ranReference = s.advance();
+        const auto t2 = Clock::now();
+        if (!ranMethod || !ranReference) {
+            state.SkipWithError("a run stopped");
+            return;
+        }
+        const double dtMethod = std::chrono::duration<double>(t1 - t0).count();
+        tMethod += dtMethod;
+        tReference += std::chrono::duration<double>(t2 - t1).count();
+        state.SetIterationTime(dtMethod);
+    }
+    state.counters["particles"] = static_cast<double>(m.particles().size());
+    state.counters["ratio"] = tMethod / tReference;
+}
+
 //- Steps per repetition: about 1e6 particle-steps, from the particle count of resolution k, and at
 //  least 5, so that every repetition holds a build of the neighbour list (every 2-5 steps here).
 long iterations(int dim, int k) {
@@ -153,6 +216,8 @@ long iterations(int dim, int k) {
 
 void step2D(benchmark::State& state, const char* method) { step<2>(state, method); }
 void step3D(benchmark::State& state, const char* method) { step<3>(state, method); }
+void versusSph2D(benchmark::State& state, const char* method) { versusSph<2>(state, method); }
+void versusSph3D(benchmark::State& state, const char* method) { versusSph<3>(state, method); }
 
 //- Registers step<dim>D/<method>/<k> for each resolution k (the benchmark adds /<k>).
 void registerSteps(int dim, const char* method, std::initializer_list<int> ks) {  // method: a literal, kept by the benchmark
@@ -167,6 +232,18 @@ void registerSteps(int dim, const char* method, std::initializer_list<int> ks) {
             ->Unit(benchmark::kMillisecond);
 }
 
+//- Registers versusSPH<dim>D/<method>/<k> (a step of method and one of SPH in turn, above).
+void registerVersus(int dim, const char* method, int k) {
+    benchmark::RegisterBenchmark(("versusSPH" + std::to_string(dim) + "D/" + std::string(method)).c_str(),
+                                 dim == 2 ? versusSph2D : versusSph3D, method)
+        ->Arg(k)
+        ->Iterations(iterations(dim, k))
+        ->UseManualTime()
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true)
+        ->Unit(benchmark::kMillisecond);
+}
+
 int main(int argc, char** argv) {
     // k: 2D 64 / 220 / 700 (1.0e4 / 1.0e5 / 1.0e6 particles), 3D 15 / 38 / 90 (1.1e4 / 1.0e5 / 9.9e5).
     for (const char* method : {"SPH", "SPH-T", "mSPH-T", "mSPH-T-K"}) {
@@ -176,6 +253,10 @@ int main(int argc, char** argv) {
     for (const char* method : {"SPH/velocityVerlet", "SPH-T/velocityVerlet", "mSPH-T/velocityVerlet", "mSPH-T-K/velocityVerlet"}) {
         registerSteps(2, method, {220});
         registerSteps(3, method, {38});
+    }
+    for (const char* method : {"mSPH-T-K", "mSPH-T-K/velocityVerlet"}) {
+        registerVersus(2, method, 220);
+        registerVersus(3, method, 38);
     }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
