@@ -58,6 +58,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace msph {
 
@@ -73,6 +74,7 @@ public:
         invh_.resize(varH ? n : 0);
         invh0_ = 1 / s_.h;
         pByRho2_.resize(n);
+        if constexpr (Corrected) V_.resize(n);
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) {
             const double rho_a = in.particles.rho[a];
@@ -81,6 +83,7 @@ public:
                 invh_[a] = 1 / h_[a];
             }
             pByRho2_[a] = in.p[a] / (rho_a * rho_a);
+            if constexpr (Corrected) V_[a] = in.particles.m[a] / rho_a;
         }
         if constexpr (Corrected) {
             C_.resize(n);
@@ -101,9 +104,9 @@ public:
     bool usesMomentMatrices() const override { return Corrected; }
     std::size_t bytesPerParticle() const override {
         return (s_.variableH ? 4 : 2) * sizeof(double) +  // (h, 1/h,) p/rho^2, sigma
-               (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) : sizeof(Vector<dim>)) +
+               (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) + sizeof(double) : sizeof(Vector<dim>)) +
                (!Corrected && s_.continuityTransport ? sizeof(Vector<dim>) : 0) +
-               (Viscosity::needsStress ? sizeof(Tensor<dim>) : 0) + (s_.acousticDamper > 0 ? sizeof(double) : 0);
+               (Viscosity::needsStress ? sizeof(T_[0]) : 0) + (s_.acousticDamper > 0 ? sizeof(double) : 0);
     }
 
 private:
@@ -141,9 +144,15 @@ private:
         return b;
     }
 
+    //- T_a = T, into the symmetric store of the corrected passes or the full one.
+    void setStress(std::size_t a, const Tensor<dim>& T) {
+        if constexpr (Corrected) T_[a] = SymmetricTensor<dim>::upper(T);
+        else T_[a] = T;
+    }
+
     //- T_a = tau_a / rho_a^2 from grad u_a (stress() is tau / rho), and the largest eddy viscosity so far.
     void setStress(std::size_t a, const Tensor<dim>& gradU, double rho_a, double& maxNu_t) {
-        T_[a] = (1 / rho_a) * viscosity_.stress(gradU);
+        setStress(a, Tensor<dim>((1 / rho_a) * viscosity_.stress(gradU)));
         maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
     }
 
@@ -579,7 +588,7 @@ private:
             const auto [begin, end] = in.neighbours.threadFluidShare(n);
             for (std::size_t a = begin; a < end; ++a) {
                 if (P.type[a] != fluid) {
-                    if constexpr (Viscosity::needsStress) T_[a].setZero();
+                    if constexpr (Viscosity::needsStress) setStress(a, Tensor<dim>::Zero());
                     if constexpr (Corrected) {
                         corrected_[a] = 0;
                         Uc_[a] = P.u[a];
@@ -628,6 +637,7 @@ private:
                     const double* U = P.u.data()->data();
                     const double* m = P.m.data();
                     const double* rho = P.rho.data();
+                    const double* V = V_.data();
                     const double* isFluid = fluidB.data();
                     const double norm0 = k0.norm, invh0 = k0.invh;
 #pragma omp simd
@@ -647,7 +657,7 @@ private:
                         } else {
                             W = norm0 * Kernel::f(std::sqrt(r2) * invh0);
                         }
-                        w[k] = m[b] / rho[b] * W;
+                        w[k] = V[b] * W;
                         wm[k] = isFluid[k] * (m[b] / (0.5 * (rho_a + rho[b])) * W);
                     }
                     hood.pad();
@@ -763,7 +773,7 @@ private:
                 }
                 if (freeSlip && P.type[b] != fluid) return;  // walls exert no viscous force
                 Tensor<dim> T_ab = zero;
-                if constexpr (Viscosity::needsStress) T_ab = T_[a] + T_[b];
+                if constexpr (Viscosity::needsStress) assignSum(T_ab, stressOf(a), T_[b]);
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 acc += viscosity_.acceleration(
                     PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, &T_ab});
@@ -790,8 +800,9 @@ private:
 
     //- T_a, the SPS stress tau_a / rho_a^2 (zero for models without it).
     Tensor<dim> stressOf(std::size_t a) const {
-        if constexpr (Viscosity::needsStress) return T_[a];
-        else return Tensor<dim>::Zero();
+        if constexpr (!Viscosity::needsStress) return Tensor<dim>::Zero();
+        else if constexpr (Corrected) return T_[a].full();
+        else return T_[a];
     }
 
     //- The velocity continuity and momentum use: U with the correction.
@@ -803,12 +814,15 @@ private:
     SphSettings<dim> s_;
     Viscosity viscosity_;
     std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a (variable h only), p_a / rho_a^2
+    std::vector<double> V_;                   // V_a = m_a / rho_a (Corrected only: the gather's weights)
     std::vector<double> qByRho2_;             // the acoustic damper's q_a / rho_a^2 (with the damper only)
     double invh0_ = 0;                        // 1/h of the settings
     std::vector<SymmetricMoments<dim>> C_;
     std::vector<std::uint8_t> corrected_;
     std::vector<Vector<dim>> Uc_;      // U: the corrected XSPH (Corrected), or the gathered one (continuity transport)
-    std::vector<Tensor<dim>> T_;
+    // T_a = tau_a / rho_a^2: symmetric in the corrected passes (the gather forms it from grad u); the
+    // uncorrected ones sum grad u_a into it first, each pair once, and need all dim x dim entries
+    std::vector<std::conditional_t<Corrected, SymmetricTensor<dim>, Tensor<dim>>> T_;
     std::vector<double> sigma_;        // each pair once: max_b |h u_ab . x_ab / (r^2 + eta^2)| per particle
     std::vector<Vector<dim>> xsph_;    // each pair once: the XSPH sum per particle
 };

@@ -9,6 +9,40 @@ namespace msph {
 template <int dim>
 using Tensor = Eigen::Matrix<double, dim, dim>;
 
+//- A symmetric dim x dim tensor kept as its upper triangle, row by row (6 numbers in 3D, not 9):
+//  the SPS stress, stored per particle by the corrected passes. full() and addTo() read entry (i, j)
+//  of the lower triangle as (j, i); the stress is formed from S = (grad u + grad u^T) / 2, whose
+//  mirrored entries are the same sums, so the tensor they give is the one stored, bit for bit.
+template <int dim>
+struct SymmetricTensor {
+    static constexpr int size = dim * (dim + 1) / 2;
+    double v[size];
+
+    static constexpr int index(int i, int j) {  // i <= j
+        return i * dim - i * (i - 1) / 2 + (j - i);
+    }
+    static SymmetricTensor upper(const Tensor<dim>& T) {
+        SymmetricTensor s;
+        for (int i = 0; i < dim; ++i)
+            for (int j = i; j < dim; ++j) s.v[index(i, j)] = T(i, j);
+        return s;
+    }
+    double operator()(int i, int j) const { return v[i <= j ? index(i, j) : index(j, i)]; }
+    Tensor<dim> full() const {
+        Tensor<dim> T;
+        for (int i = 0; i < dim; ++i)
+            for (int j = 0; j < dim; ++j) T(i, j) = (*this)(i, j);
+        return T;
+    }
+};
+
+//- y = a + b with b held symmetric (assignSum's element-by-element sum, the same numbers).
+template <int dim>
+MSPH_INLINE inline void assignSum(Tensor<dim>& y, const Tensor<dim>& a, const SymmetricTensor<dim>& b) {
+    for (int j = 0; j < dim; ++j)
+        for (int i = 0; i < dim; ++i) y(i, j) = a(i, j) + b(i, j);
+}
+
 template <int dim>
 struct PairTerms {
     double m_b, c_a, c_b;
