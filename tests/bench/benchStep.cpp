@@ -18,7 +18,7 @@
 // a fine case at rest. The case is written to a temporary directory and set
 // up once by blockParticles; the repetitions go on from where the one before
 // stopped.
-// Counters: particles (fluid and boundary), particle-steps per second,
+// Counters: particles (fluid and boundary), particle-steps per second (and per fluid particle),
 // neighbour-list builds per step, the simulated time reached.
 // Real time, median of 5 repetitions; threads from OMP_NUM_THREADS.
 #include "SphSolver.hpp"
@@ -28,6 +28,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -151,9 +152,14 @@ void step(benchmark::State& state, const std::string& method) {
             state.SkipWithError("the run stopped");
             return;
         }
-    const double n = static_cast<double>(solver->particles().size());
+    const auto& P = solver->particles();
+    const double n = static_cast<double>(P.size());
+    const double fluid = static_cast<double>(std::count(P.type.begin(), P.type.end(), msph::fluid));
     state.counters["particles"] = n;
     state.counters["particle-steps/s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
+    // the walls' share falls as a 3D case grows (its surface against its volume), and a wall particle
+    // costs a fraction of a fluid one: per fluid particle the sizes compare the code, not the geometry
+    state.counters["fluid-particle-steps/s"] = benchmark::Counter(fluid, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["builds/step"] = static_cast<double>(solver->neighbourBuilds() - builds) / static_cast<double>(state.iterations());
     state.counters["t"] = solver->time();
 }
