@@ -67,6 +67,12 @@ def end_line(text):
     return (int(m.group(1)), int(m.group(2)), float(m.group(3)), float(m.group(4))) if m else None
 
 
+def escaped(text):
+    """Fluid particles the run removed outside its domain (`domain { leaving escape; }`), from the End line."""
+    m = re.search(r"^End: .*?, (\d+) fluid particles escaped the domain", text, re.M)
+    return int(m.group(1)) if m else 0
+
+
 def smoothing_length(text):
     """The run's smoothing length h [m], from msphFoam's "Particles:" line in its log."""
     return float(re.search(r", h = ([0-9.e+-]+) m,", text).group(1))

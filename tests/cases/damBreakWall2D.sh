@@ -6,7 +6,8 @@
 # within 0.1 s), the second peak is within a factor 2.5 of 1230 Pa (a
 # gross-error bound: measured +4% and +79%), and no fluid particle ends past
 # the first row of wall particles (the adami walls' backstop; 136 did with
-# mSPH-T-K without it).
+# mSPH-T-K without it) nor left the domain (the tutorials let such a particle
+# escape, so that one thrown over the open tank does not stop a run).
 . "$(dirname "$0")/caseFunctions.sh"
 scratchCase "damBreakWall2D/$1"
 echo "dx 0.01;" >> system/blockParticlesDict
@@ -23,7 +24,8 @@ assert len(peaks) == 2, text
 t1, e2 = float(peaks[0][2]), float(peaks[1][1])
 last = msphRun.latest_time('.')
 past = msphRun.fluid_past_walls('.', last, (0, 0), (1.18, float('inf')), 0.01)
-print(f'first peak {t1:+.4f} s from the experiment, second peak error {e2:+.2f}, fluid past the walls at {last} s: {past}')
-assert abs(t1) < 0.075 and abs(e2) < 1.5 and past == 0
+escaped = msphRun.escaped(open('log.msphFoam').read())  # thrown out of the open tank (leaving escape)
+print(f'first peak {t1:+.4f} s from the experiment, second peak error {e2:+.2f}, fluid past the walls at {last} s: {past}, escaped: {escaped}')
+assert abs(t1) < 0.075 and abs(e2) < 1.5 and past == 0 and escaped == 0
 PY
 echo "damBreakWall2D/$1: within bounds"

@@ -68,7 +68,9 @@ def make_case(root, name, method, tutorial, block, physical, control, probes=Non
     shutil.copy(os.path.join(src, "system", "msphSchemes"), os.path.join(case, "system"))
     shutil.copy(os.path.join(src, "constant", "turbulenceProperties"), os.path.join(case, "constant"))
     with open(os.path.join(case, "system", "msphSchemes"), "a") as f:
-        f.write(schemes)
+        # the wall tutorials let spray leave their open tanks (domain { leaving escape; }): here any
+        # fluid that leaves the domain is a finding, so it stops the run (the schemes may say otherwise)
+        f.write("\ndomain { leaving fail; }\n" + schemes)
     files = {"system/blockParticlesDict": block, "constant/physicalProperties": physical,
              "system/controlDict": "libs (msphKernels msphCorrections msphBoundaries msphSampling);\n"
                                    "writeFormat binary;\nlogInterval 100000;\n" + control}
