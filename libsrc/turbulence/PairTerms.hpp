@@ -10,8 +10,8 @@ template <int dim>
 using Tensor = Eigen::Matrix<double, dim, dim>;
 
 //- A symmetric dim x dim tensor kept as its upper triangle, row by row (6 numbers in 3D, not 9):
-//  the SPS stress, stored per particle by the corrected passes. full() and addTo() read entry (i, j)
-//  of the lower triangle as (j, i); the stress is formed from S = (grad u + grad u^T) / 2, whose
+//  the SPS stress, stored per particle by the corrected passes. full() and assignSum() read entry
+//  (i, j) of the lower triangle as (j, i); the stress is formed from S = (grad u + grad u^T) / 2, whose
 //  mirrored entries are the same sums, so the tensor they give is the one stored, bit for bit.
 template <int dim>
 struct SymmetricTensor {

@@ -92,11 +92,16 @@ std::string blockParticlesDict(int k) {
     return d.str();
 }
 
+template <int dim>
+std::string caseKey(const std::string& method, int k) {
+    return method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+}
+
 //- `method`'s dam break at resolution k in its own directory (`tag` tells two apart), started.
 template <int dim>
 std::unique_ptr<DamBreak<dim>> setUp(const std::string& method, int k, const std::string& tag) {
     auto c = std::make_unique<DamBreak<dim>>();
-    c->key = method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    c->key = caseKey<dim>(method, k);
     c->dir = fs::temp_directory_path() / ("msphBenchStep-" + std::to_string(::getpid()) + tag);
     fs::remove_all(c->dir);
     const std::size_t slash = method.find('/');  // <method>[/<timeScheme>]
@@ -128,7 +133,7 @@ std::unique_ptr<DamBreak<dim>> setUp(const std::string& method, int k, const std
 //- The solver of `method`'s dam break at resolution k, started (set up on first use).
 template <int dim>
 SphSolver<dim>& damBreak(const std::string& method, int k) {
-    const std::string key = method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    const std::string key = caseKey<dim>(method, k);
     if (cached && cached->key == key) return *static_cast<DamBreak<dim>&>(*cached).solver;
     cached.reset();
     auto c = setUp<dim>(method, k, "");
@@ -173,7 +178,7 @@ void versusSph(benchmark::State& state, const std::string& method) {
     const int k = static_cast<int>(state.range(0));
     const std::size_t slash = method.find('/');
     const std::string reference = "SPH" + (slash == std::string::npos ? std::string() : method.substr(slash));
-    const std::string key = "versus " + method + "/" + std::to_string(dim) + "D/" + std::to_string(k);
+    const std::string key = "versus " + caseKey<dim>(method, k);
     if (!cached || cached->key != key) {
         cached.reset();
         auto c = std::make_unique<CasePair<dim>>();
