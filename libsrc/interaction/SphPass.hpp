@@ -722,6 +722,7 @@ private:
             const Vector<dim> U_a = transportC ? Uc_[a] : u_a;
             const double rho_a = P.rho[a], c_a = in.c[a], p_a = in.p[a], V_a = P.m[a] / rho_a;
             const double Prho_a = pByRho2_[a];
+            const Tensor<dim> T_a = stressOf(a);  // once per particle, not per pair
             double drho = 0, sigma = 0;
             Vector<dim> acc = Vector<dim>::Zero(), xsph = Vector<dim>::Zero();
 
@@ -773,7 +774,7 @@ private:
                 }
                 if (freeSlip && P.type[b] != fluid) return;  // walls exert no viscous force
                 Tensor<dim> T_ab = zero;
-                if constexpr (Viscosity::needsStress) assignSum(T_ab, stressOf(a), T_[b]);
+                if constexpr (Viscosity::needsStress) assignSum(T_ab, T_a, T_[b]);
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 acc += viscosity_.acceleration(
                     PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, &T_ab});

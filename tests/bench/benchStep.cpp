@@ -230,44 +230,36 @@ void step3D(benchmark::State& state, const char* method) { step<3>(state, method
 void versusSph2D(benchmark::State& state, const char* method) { versusSph<2>(state, method); }
 void versusSph3D(benchmark::State& state, const char* method) { versusSph<3>(state, method); }
 
-//- Registers step<dim>D/<method>/<k> for each resolution k (the benchmark adds /<k>).
-void registerSteps(int dim, const char* method, std::initializer_list<int> ks) {  // method: a literal, kept by the benchmark
-    for (const int k : ks)
-        benchmark::RegisterBenchmark(("step" + std::to_string(dim) + "D/" + std::string(method)).c_str(),
-                                     dim == 2 ? step2D : step3D, method)
-            ->Arg(k)
-            ->Iterations(iterations(dim, k))
-            ->UseRealTime()
-            ->Repetitions(5)
-            ->ReportAggregatesOnly(true)
-            ->Unit(benchmark::kMillisecond);
-}
-
-//- Registers versusSPH<dim>D/<method>/<k> (a step of method and one of SPH in turn, above).
-void registerVersus(int dim, const char* method, int k) {
-    benchmark::RegisterBenchmark(("versusSPH" + std::to_string(dim) + "D/" + std::string(method)).c_str(),
-                                 dim == 2 ? versusSph2D : versusSph3D, method)
-        ->Arg(k)
-        ->Iterations(iterations(dim, k))
-        ->UseManualTime()
-        ->Repetitions(5)
-        ->ReportAggregatesOnly(true)
-        ->Unit(benchmark::kMillisecond);
+//- Registers <kind><dim>D/<method>/<k> for each resolution k (the benchmark adds /<k>): `step`
+//  timed in real time, `versusSPH` by the step's own timer (manual time).
+void registerSteps(const std::string& kind, int dim, const char* method, std::initializer_list<int> ks) {  // method: a literal, kept by the benchmark
+    const bool versus = kind == "versusSPH";
+    const auto run = versus ? (dim == 2 ? versusSph2D : versusSph3D) : (dim == 2 ? step2D : step3D);
+    for (const int k : ks) {
+        auto* b = benchmark::RegisterBenchmark((kind + std::to_string(dim) + "D/" + std::string(method)).c_str(), run, method)
+                      ->Arg(k)
+                      ->Iterations(iterations(dim, k))
+                      ->Repetitions(5)
+                      ->ReportAggregatesOnly(true)
+                      ->Unit(benchmark::kMillisecond);
+        if (versus) b->UseManualTime();
+        else b->UseRealTime();
+    }
 }
 
 int main(int argc, char** argv) {
     // k: 2D 64 / 220 / 700 (1.0e4 / 1.0e5 / 1.0e6 particles), 3D 15 / 38 / 90 (1.1e4 / 1.0e5 / 9.9e5).
     for (const char* method : {"SPH", "SPH-T", "mSPH-T", "mSPH-T-K"}) {
-        registerSteps(2, method, {64, 220, 700});
-        registerSteps(3, method, {15, 38, 90});
+        registerSteps("step", 2, method, {64, 220, 700});
+        registerSteps("step", 3, method, {15, 38, 90});
     }
     for (const char* method : {"SPH/velocityVerlet", "SPH-T/velocityVerlet", "mSPH-T/velocityVerlet", "mSPH-T-K/velocityVerlet"}) {
-        registerSteps(2, method, {220});
-        registerSteps(3, method, {38});
+        registerSteps("step", 2, method, {220});
+        registerSteps("step", 3, method, {38});
     }
     for (const char* method : {"mSPH-T-K", "mSPH-T-K/velocityVerlet"}) {
-        registerVersus(2, method, 220);
-        registerVersus(3, method, 38);
+        registerSteps("versusSPH", 2, method, {220});
+        registerSteps("versusSPH", 3, method, {38});
     }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
