@@ -21,6 +21,11 @@ std::unique_ptr<InteractionPass<dim>> InteractionPass<dim>::New(const SphSetting
     if (schemes.found("kernelCorrection"))
         checkName(schemes, schemes.entry("kernelCorrection"), "kernel correction", "kernel corrections", correction,
                   keyField(table(), 2), "msphInteraction");
+    // the pair damping's strain rate comes from the correction's or the SPS model's velocity gradient
+    if (settings.pairDamping > 0 && correction == "none" && model != "laminarSPS")
+        schemes.fatal(schemes.entry("pairDamping"),
+                      "needs a velocity gradient: kernelCorrection completeness, or turbulenceProperties "
+                      "model laminarSPS (this case: model '" + model + "', no kernel correction)");
     const std::string key = settings.kernel + "/" + model + "/" + correction;
     const Factory* f = table().find(key);
     if (!f)

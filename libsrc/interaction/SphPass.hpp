@@ -95,6 +95,7 @@ public:
         if constexpr (Viscosity::needsStress) T_.resize(n);
         sigma_.resize(n);
         qByRho2_.resize(s_.acousticDamper > 0 ? n : 0);
+        S_.resize(s_.pairDamping > 0 ? n : 0);
         if constexpr (!Corrected) xsph_.resize(n);
         const bool momentum = rates == Rates::all;
         if (s_.variableH) run<true>(in, out, momentum);
@@ -106,7 +107,8 @@ public:
         return (s_.variableH ? 4 : 2) * sizeof(double) +  // (h, 1/h,) p/rho^2, sigma
                (Corrected ? sizeof(SymmetricMoments<dim>) + 1 + sizeof(Vector<dim>) + sizeof(double) : sizeof(Vector<dim>)) +
                (!Corrected && s_.continuityTransport ? sizeof(Vector<dim>) : 0) +
-               (Viscosity::needsStress ? sizeof(T_[0]) : 0) + (s_.acousticDamper > 0 ? sizeof(double) : 0);
+               (Viscosity::needsStress ? sizeof(T_[0]) : 0) + (s_.acousticDamper > 0 ? sizeof(double) : 0) +
+               (s_.pairDamping > 0 ? sizeof(SymmetricTensor<dim>) : 0);
     }
 
 private:
@@ -154,6 +156,32 @@ private:
     void setStress(std::size_t a, const Tensor<dim>& gradU, double rho_a, double& maxNu_t) {
         setStress(a, Tensor<dim>((1 / rho_a) * viscosity_.stress(gradU)));
         maxNu_t = std::max(maxNu_t, viscosity_.eddyViscosity(gradU));
+    }
+
+    //- The pair damping's term per unit m_b for fluid a and b (msphSchemes pairDamping, not in the
+    //  paper): du_a/dt += m_b D, du_b/dt -= m_a D, with
+    //    D = -Pi_ab grad_a W_ab,  Pi_ab = -alpha (c_a + c_b) h mu / (rho_a + rho_b),  mu = max(w, w~) / (r^2 + eta^2)
+    //  where both w = u_ab . x_ab and w~ = w - x_ab . (S_a + S_b) x_ab / 2 are negative, else D = 0.
+    //  S is the strain rate (grad u + grad u^T) / 2 of the velocity-gradient gather. A linear velocity
+    //  field has u_ab . x_ab = x_ab . S x_ab, so w~ = 0: the term leaves the resolved flow alone and acts
+    //  on the approach of a pair that the field does not explain; taking the smaller approach of the
+    //  two keeps it dissipative (its power is -m_a m_b Pi_ab w dW/dr / r <= 0). Artificial viscosity's
+    //  form (ArtificialViscosity.hpp) on that part; the plain gradient keeps it antisymmetric.
+    MSPH_INLINE Vector<dim> pairDampingTerm(std::size_t a, std::size_t b, const Vector<dim>& x_ab, const Vector<dim>& u_ab,
+                                            double c_a, double c_b, double invRhoSum, double invR2eta2, double h,
+                                            const Vector<dim>& plain) const {
+        const double w = u_ab.dot(x_ab);
+        if (w >= 0) return Vector<dim>::Zero();
+        const double resolved = 0.5 * (S_[a].quadratic(x_ab) + S_[b].quadratic(x_ab));
+        const double unresolved = w - resolved;
+        if (unresolved >= 0) return Vector<dim>::Zero();
+        const double Pi_ab = -s_.pairDamping * (c_a + c_b) * (h * std::max(w, unresolved) * invR2eta2) * invRhoSum;
+        return -Pi_ab * plain;
+    }
+
+    //- S_a = (grad u_a + grad u_a^T) / 2, for the pair damping.
+    void setStrainRate(std::size_t a, const Tensor<dim>& gradU) {
+        S_[a] = SymmetricTensor<dim>::upper(Tensor<dim>(0.5 * (gradU + gradU.transpose())));
     }
 
     //- Every rate, or (momentum false, Rates::continuity) d rho/dt and U alone; each pair twice
@@ -272,6 +300,7 @@ private:
         const auto& P = in.particles;
         const std::size_t n = P.size();
         const KernelAt<Kernel, dim> k0(s_.h);
+        const bool damping = s_.pairDamping > 0;
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a) T_[a].setZero();  // grad u first, then the stress
         in.neighbours.forEachOwner([&](std::size_t a) MSPH_INLINE {
@@ -293,8 +322,11 @@ private:
         });
         double maxNu_t = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxNu_t)
-        for (std::size_t a = 0; a < n; ++a)
-            if (P.type[a] == fluid) setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
+        for (std::size_t a = 0; a < n; ++a) {
+            if (P.type[a] != fluid) continue;
+            if (damping) setStrainRate(a, T_[a]);
+            setStress(a, Tensor<dim>(T_[a]), P.rho[a], maxNu_t);
+        }
         out.limits.maxViscosity = viscosity_.nu() + maxNu_t;
     }
 
@@ -390,7 +422,7 @@ private:
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
-        const bool damper = s_.acousticDamper > 0;
+        const bool damper = s_.acousticDamper > 0, damping = s_.pairDamping > 0;
         // Transport: continuity takes U (Uc_), uncorrected passes only
         static_assert(!(Corrected && Transport), "the corrected passes take U already");
         const auto momentumHere = [momentum]() MSPH_INLINE { return opaque(momentum); };
@@ -503,6 +535,11 @@ private:
                             out.dudt[b] += viscosity_.acceleration(PairTerms<dim>{
                                 m_a, in.c[b], c_a, invRhoSum, invR2eta2, k.h, -x_ab, -u_ab, G_ba, &T_ab});
                     }
+                    if (damping && fluidA && fluidB) {
+                        const Vector<dim> D = pairDampingTerm(a, b, x_ab, u_ab, c_a, in.c[b], invRhoSum, invR2eta2, k.h, plain);
+                        addScaled(acc, m_b, D);
+                        addScaled(out.dudt[b], -m_a, D);
+                    }
                 } else {
                     double uG;
                     if constexpr (Transport) uG = (U_a - Uc_[b]).dot(plain);
@@ -518,6 +555,8 @@ private:
                         if (viscous)
                             S += viscosity_.acceleration(
                                 PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, &T_ab});
+                        if (damping && fluidA && fluidB)
+                            S += pairDampingTerm(a, b, x_ab, u_ab, c_a, in.c[b], invRhoSum, invR2eta2, k.h, plain);
                         if (fluidA) addScaled(acc, m_b, S);
                         if (fluidB) addScaled(out.dudt[b], -m_a, S);
                     }
@@ -579,6 +618,7 @@ private:
         const KernelAt<Kernel, dim> k0(s_.h);
         long fallbacks = 0;
         double maxNu_t = 0;
+        const bool damping = s_.pairDamping > 0;
 #pragma omp parallel reduction(+ : fallbacks) reduction(max : maxNu_t)
         {
             // one particle's neighbours and their sums, per thread (Corrected only)
@@ -665,17 +705,15 @@ private:
                     corrected_[a] = ok;
                     fallbacks += !ok;
                     Uc_[a] = u_a + s_.xsphEpsilon * (hood.flux(true).transpose() * C_[a].col0());
-                    if constexpr (Viscosity::needsStress) {
-                        if (!opaque(stress)) continue;  // continuity alone: no stress
-                        if (ok) gradU = (C_[a].full() * hood.flux(false)).template bottomRows<dim>().transpose() * invh_a;
-                        else plainVelocityGradient();
-                    }
+                    // continuity alone needs no velocity gradient; without SPS only the pair damping does
+                    if (!opaque(stress) || !(Viscosity::needsStress || damping)) continue;
+                    if (ok) gradU = (C_[a].full() * hood.flux(false)).template bottomRows<dim>().transpose() * invh_a;
+                    else plainVelocityGradient();
                 } else {
                     plainVelocityGradient();
                 }
-                if constexpr (Viscosity::needsStress) {
-                    setStress(a, gradU, rho_a, maxNu_t);
-                }
+                if constexpr (Viscosity::needsStress) setStress(a, gradU, rho_a, maxNu_t);
+                if (damping) setStrainRate(a, gradU);
             }
         }
         out.fallbacks = fallbacks;
@@ -703,7 +741,7 @@ private:
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
-        const bool damper = s_.acousticDamper > 0;
+        const bool damper = s_.acousticDamper > 0, damping = s_.pairDamping > 0;
         const bool transportC = !Corrected && s_.continuityTransport;  // continuity takes U (Uc_)
         static const Tensor<dim> zero = Tensor<dim>::Zero();
         double dtCFL = 1e300, maxForce = 0;
@@ -778,6 +816,8 @@ private:
                 const double invRhoSum = 1 / (rho_a + rho_b);
                 acc += viscosity_.acceleration(
                     PairTerms<dim>{m_b, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, G_ab, &T_ab});
+                if (damping && P.type[b] == fluid)
+                    acc += m_b * pairDampingTerm(a, b, x_ab, u_ab, c_a, in.c[b], invRhoSum, invR2eta2, k.h, plain());
                 if constexpr (!Corrected)  // m_b / rho_ab with rho_ab = (rho_a + rho_b) / 2
                     if (P.type[b] == fluid && !transportC) xsph -= (2 * m_b * invRhoSum * W) * (P.u[a] - P.u[b]);
             });
@@ -817,6 +857,7 @@ private:
     std::vector<double> h_, invh_, pByRho2_;  // h_a, 1/h_a (variable h only), p_a / rho_a^2
     std::vector<double> V_;                   // V_a = m_a / rho_a (Corrected only: the gather's weights)
     std::vector<double> qByRho2_;             // the acoustic damper's q_a / rho_a^2 (with the damper only)
+    std::vector<SymmetricTensor<dim>> S_;     // the strain rate (with the pair damping only)
     double invh0_ = 0;                        // 1/h of the settings
     std::vector<SymmetricMoments<dim>> C_;
     std::vector<std::uint8_t> corrected_;

@@ -52,6 +52,12 @@ SphSettings<dim> readSphSettings(const std::string& caseDir, const Dictionary& d
     ad.checkKeys({"alpha"});
     s.acousticDamper = ad.getPositiveOrDefault("alpha", 0, true);
 
+    // pairDamping { alpha 0.08; }: artificial viscosity on the unresolved approach of fluid pairs
+    // (SphPass.hpp; 0, the default: off)
+    const Dictionary& pd = d.subDictOrEmpty("pairDamping");
+    pd.checkKeys({"alpha"});
+    s.pairDamping = pd.getPositiveOrDefault("alpha", 0, true);
+
     // boundary { wallViscosity noSlip | freeSlip; }: whether the viscous terms
     // (artificial, laminar, SPS) act between fluid and boundary particles
     const Dictionary& wall = d.subDictOrEmpty("boundary");

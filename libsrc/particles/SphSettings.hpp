@@ -39,6 +39,10 @@ struct SphSettings {
     //- Acoustic damper, not in the paper: msphSchemes acousticDamper { alpha; }, a bulk-viscous
     //  pressure q_a = -alpha rho0 c0 h (div u)_a in the momentum equation (0: off; SphPass.hpp).
     double acousticDamper = 0;
+    //- Pair damping, not in the paper: msphSchemes pairDamping { alpha; }, artificial viscosity on the
+    //  part of a fluid pair's approach that the resolved (linear) velocity field does not explain
+    //  (0: off; SphPass.hpp).
+    double pairDamping = 0;
     double minReciprocalCondition = 1e-3;  // below it a moment matrix falls back to Shepard
     //- Uncorrected passes evaluate each pair once for both particles (false: each particle gathers
     //  over all its neighbours, twice the pair work; kept as the reference for tests and benchmarks).

@@ -34,6 +34,15 @@ struct SymmetricTensor {
             for (int j = 0; j < dim; ++j) T(i, j) = (*this)(i, j);
         return T;
     }
+    //- x^T S x.
+    MSPH_INLINE double quadratic(const Vector<dim>& x) const {
+        double diagonal = 0, off = 0;
+        for (int i = 0; i < dim; ++i) {
+            diagonal += v[index(i, i)] * x[i] * x[i];
+            for (int j = i + 1; j < dim; ++j) off += v[index(i, j)] * x[i] * x[j];
+        }
+        return diagonal + 2 * off;
+    }
 };
 
 //- y = a + b with b held symmetric (assignSum's element-by-element sum, the same numbers).

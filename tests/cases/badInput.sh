@@ -185,6 +185,12 @@ echo "acousticDamper { alpha -0.1; }" >> system/msphSchemes
 expectError "negative acoustic damper" "system/msphSchemes:18: alpha: must be zero or positive, found -0.1" "" msphFoam
 
 fresh
+echo "pairDamping { alpha 0.08; }" >> system/msphSchemes
+expectError "pair damping without a velocity gradient" \
+    "system/msphSchemes:18: pairDamping: needs a velocity gradient: kernelCorrection completeness, or turbulenceProperties model laminarSPS" \
+    "" msphFoam
+
+fresh
 echo "writeIntervall 0.1;" >> system/controlDict
 expectError "misspelt keyword" "system/controlDict:13: writeIntervall: unknown keyword 'writeIntervall'; did you mean 'writeInterval'?" \
     "Valid keywords are:" msphFoam

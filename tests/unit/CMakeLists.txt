@@ -33,6 +33,6 @@ add_dependencies(testSolver blockParticles)
 msph_unit_test(testCorrections SOURCES corrections/testCorrections.cpp corrections/testConservation.cpp
   corrections/testShifting.cpp LINK msphInteraction)
 add_dependencies(testCorrections msphCorrections)
-msph_unit_test(testInteraction SOURCES interaction/testPairsOnce.cpp LINK msphInteraction)
+msph_unit_test(testInteraction SOURCES interaction/testPairsOnce.cpp interaction/testPairDamping.cpp LINK msphInteraction)
 msph_unit_test(testTimeSchemes SOURCES timeSchemes/testTimeSchemes.cpp LINK msphTimeSchemes)
 msph_unit_test(testVTK SOURCES vtk/testSeries.cpp LINK msphVTK)

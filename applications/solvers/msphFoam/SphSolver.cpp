@@ -107,7 +107,7 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
 
 template <int dim>
 void SphSolver<dim>::readSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion", "acousticDamper",
+    d.checkKeys({"kernel", "smoothingLength", "kernelCorrection", "completenessCoeffs", "momentumGradient", "densityDiffusion", "acousticDamper", "pairDamping",
                  "densityFilter", "particleShifting", "xsph", "timeScheme", "CFL", "boundary", "domain",
                  "neighbourSkin"});
     neighbours_.setSkin(d.getPositiveOrDefault("neighbourSkin", 0.2) * s_.h);

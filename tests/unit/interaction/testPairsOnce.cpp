@@ -3,7 +3,7 @@
 // block in a wall box, with random velocities, densities and pressures, the
 // rates must be those of the gather (every particle over all its neighbours,
 // eachPairOnce false) to round-off, for every viscosity model, both momentum
-// forms, density diffusion, the acoustic damper, variable h, free-slip walls with the backstop,
+// forms, density diffusion, the acoustic damper, the pair damping, variable h, free-slip walls with the backstop,
 // and boundaries with and without continuity, without and with the kernel
 // correction (each momentum form). An evaluation of continuity alone
 // (Rates::continuity, a drift stage) writes bitwise the d rho/dt and U of the
@@ -153,6 +153,10 @@ void everySetting(int n) {
         box.s.boundaryContinuity = true;
         box.s.variableH = true;
         sameAsGather(box, model, "variable h, boundary continuity, continuity transport");
+        if (std::string(model) == "laminarSPS") {  // the pair damping needs SPS's velocity gradient here
+            box.s.pairDamping = 0.08;
+            sameAsGather(box, model, "variable h, boundary continuity, continuity transport, pair damping");
+        }
     }
     // the corrected passes (a threshold that makes some particles fall back to Shepard)
     for (const char* model : {"artificial", "laminar", "laminarSPS"}) {
@@ -172,6 +176,8 @@ void everySetting(int n) {
         box.s.momentum = Momentum::consistent;
         box.s.boundaryContinuity = false;
         sameAsGather(box, model, "consistent, ..., no boundary continuity, acoustic damper", "completeness");
+        box.s.pairDamping = 0.08;
+        sameAsGather(box, model, "consistent, ..., acoustic damper, pair damping", "completeness");
     }
 }
 
