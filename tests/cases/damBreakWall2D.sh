@@ -2,9 +2,10 @@
 # A Hu & Kashiwagi (2004) tutorial (method $1) at twice its spacing (dx = 10
 # mm) through its own Allrun: the run completes, the peaks comparison runs,
 # the first peak at point A comes within 0.075 s of the experiment's 0.35 s
-# (measured +0.050 s with SPH, +0.030 s with mSPH-T-K; the peak is searched
-# within 0.1 s), the second peak is within a factor 2.5 of 1230 Pa (a
-# gross-error bound: measured +4% and +79%), and no fluid particle ends past
+# (measured +0.050 s with SPH, +0.008 s with SPH-T, +0.021 s with mSPH-T,
+# +0.030 s with mSPH-T-K; the peak is searched within 0.1 s), the second
+# peak is within a factor 2.5 of 1230 Pa (a gross-error bound: measured +3%,
+# +30%, +76% and -5%), and no fluid particle ends past
 # the first row of wall particles (the adami walls' backstop; 136 did with
 # mSPH-T-K without it) nor left the domain (the tutorials let such a particle
 # escape, so that one thrown over the open tank does not stop a run).
