@@ -202,18 +202,31 @@ private:
             // there made the default 3D SPH step 4% slower
             if constexpr (!Corrected)
                 if (s_.continuityTransport) {
-                    if (diffusion) fusedOnce<VarH, true, true>(in, out, momentum);
-                    else fusedOnce<VarH, false, true>(in, out, momentum);
+                    fusedOnceFor<VarH, true>(in, out, momentum, diffusion);
                     return;
                 }
-            if (diffusion) fusedOnce<VarH, true, false>(in, out, momentum);
-            else fusedOnce<VarH, false, false>(in, out, momentum);
+            fusedOnceFor<VarH, false>(in, out, momentum, diffusion);
             return;
         }
         if constexpr (needsGather) gather<VarH>(in, out, true);
         if (s_.acousticDamper > 0) dampingPressure<VarH>(in, out);
         if (diffusion) fused<VarH, true>(in, out);
         else fused<VarH, false>(in, out);
+    }
+
+    //- fusedOnce compiled for the case's density diffusion and pair damping. The damping is compiled
+    //  apart too (a branch per pair made 2D mSPH-T-K's step 3% slower against SPH's, in turn: 2.04x
+    //  against 1.99x over seven rounds), and only where a velocity gradient exists (InteractionPass::New).
+    template <bool VarH, bool Transport>
+    void fusedOnceFor(const PassInput<dim>& in, PassOutput<dim>& out, bool momentum, bool diffusion) {
+        if constexpr (Corrected || Viscosity::needsStress)
+            if (s_.pairDamping > 0) {
+                if (diffusion) fusedOnce<VarH, true, Transport, true>(in, out, momentum);
+                else fusedOnce<VarH, false, Transport, true>(in, out, momentum);
+                return;
+            }
+        if (diffusion) fusedOnce<VarH, true, Transport, false>(in, out, momentum);
+        else fusedOnce<VarH, false, Transport, false>(in, out, momentum);
     }
 
     //- U_a = u_a + epsilon sum_b (m_b / rho_ab) u_ba W_ab over fluid b (XSPH, Eq. 23), every fluid a over
@@ -414,7 +427,7 @@ private:
     //  XSPH's). That is a branch at run time, the same compiled code for both: compiled apart,
     //  GCC fused and vectorised the continuity terms otherwise where momentum did not share their
     //  values (floating-point contraction), 1-4 ulp apart; this way they are bitwise the same.
-    template <bool VarH, bool Diffusion, bool Transport>
+    template <bool VarH, bool Diffusion, bool Transport, bool Damping>
     void fusedOnce(const PassInput<dim>& in, PassOutput<dim>& out, bool momentum) {
         const auto& P = in.particles;
         const std::size_t n = P.size();
@@ -422,7 +435,7 @@ private:
         const FusedConstants f(s_);
         const auto& [epsilon, conservative, blended, boundaryContinuity, freeSlip, backstop2, c02, diffusion,
                      hydrostatic] = f;
-        const bool damper = s_.acousticDamper > 0, damping = s_.pairDamping > 0;
+        const bool damper = s_.acousticDamper > 0;
         // Transport: continuity takes U (Uc_), uncorrected passes only
         static_assert(!(Corrected && Transport), "the corrected passes take U already");
         const auto momentumHere = [momentum]() MSPH_INLINE { return opaque(momentum); };
@@ -535,7 +548,7 @@ private:
                             out.dudt[b] += viscosity_.acceleration(PairTerms<dim>{
                                 m_a, in.c[b], c_a, invRhoSum, invR2eta2, k.h, -x_ab, -u_ab, G_ba, &T_ab});
                     }
-                    if (damping && fluidA && fluidB) {
+                    if (Damping && fluidA && fluidB) {
                         const Vector<dim> D = pairDampingTerm(a, b, x_ab, u_ab, c_a, in.c[b], invRhoSum, invR2eta2, k.h, plain);
                         addScaled(acc, m_b, D);
                         addScaled(out.dudt[b], -m_a, D);
@@ -555,7 +568,7 @@ private:
                         if (viscous)
                             S += viscosity_.acceleration(
                                 PairTerms<dim>{1.0, c_a, in.c[b], invRhoSum, invR2eta2, k.h, x_ab, u_ab, plain, &T_ab});
-                        if (damping && fluidA && fluidB)
+                        if (Damping && fluidA && fluidB)
                             S += pairDampingTerm(a, b, x_ab, u_ab, c_a, in.c[b], invRhoSum, invR2eta2, k.h, plain);
                         if (fluidA) addScaled(acc, m_b, S);
                         if (fluidB) addScaled(out.dudt[b], -m_a, S);
