@@ -8,12 +8,19 @@
 # +30%, +76% and -5%), and no fluid particle ends past
 # the first row of wall particles (the adami walls' backstop; 136 did with
 # mSPH-T-K without it) nor left the domain (the tutorials let such a particle
-# escape, so that one thrown over the open tank does not stop a run).
+# escape, so that one thrown over the open tank does not stop a run); where
+# the lattice warning comes with the pair damping on, it says what the damping
+# does.
 . "$(dirname "$0")/caseFunctions.sh"
 scratchCase "damBreakWall2D/$1"
 echo "dx 0.01;" >> system/blockParticlesDict
 ./Allrun > log.Allrun 2>&1 || fail "Allrun of damBreakWall2D/$1: $(tail -n 5 log.Allrun)"
 grep "^End:" log.msphFoam
+# the lattice warning of a turbulence-resolving method says what its pair damping does to the motion
+if grep -q "rearranges and moves" log.msphFoam && grep -q "^pairDamping *{ *alpha *0*[.0-9]*[1-9]" system/msphSchemes; then
+    grep -q "pairDamping (on in this case) damps the rearrangement in part" log.msphFoam ||
+        fail "damBreakWall2D/$1: the lattice warning does not mention the case's pair damping"
+fi
 cat log.compareExperiment
 $PYTHON - "$MSPH_PROJECT_DIR/etc/postProcessing" <<'PY' || fail "damBreakWall2D/$1 figures out of bounds"
 import re, sys
