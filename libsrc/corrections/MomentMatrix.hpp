@@ -119,11 +119,14 @@ struct NeighbourhoodSums {
 #endif
     using Block = double __attribute__((vector_size(lanes * sizeof(double))));
 
-    //- Room for k neighbours (whole blocks); the contents are the caller's to write.
+    //- Room for k neighbours (whole blocks); the contents are the caller's to write. The arrays only
+    //  grow: resized to each particle's count, they were zeroed where they grew (memset, 1.7% of a
+    //  2D mSPH-T-K step).
     void resize(std::size_t k) {
         count_ = k;
-        const std::size_t blocks = (k + lanes - 1) / lanes;
-        for (auto* v : arrays()) v->resize(blocks);
+        blocks_ = (k + lanes - 1) / lanes;
+        if (w_.size() < blocks_)
+            for (auto* v : arrays()) v->resize(blocks_);
     }
     std::size_t size() const { return count_; }
     double* w() { return data(w_); }
@@ -148,7 +151,7 @@ struct NeighbourhoodSums {
     SymmetricMoments<dim> moments() const {
         constexpr int size = SymmetricMoments<dim>::size;
         Block S[size] = {};
-        for (std::size_t k = 0; k < w_.size(); ++k) {
+        for (std::size_t k = 0; k < blocks_; ++k) {
             Block p[n];
             p[0] = w_[k];  // row 0 carries w: S(0, j) = sum w p_j, S(i, j) = sum (w y_i) y_j
             unrolled<dim>([&](auto d) MSPH_INLINE { p[d() + 1] = y_[d()][k]; });
@@ -168,7 +171,7 @@ struct NeighbourhoodSums {
     Eigen::Matrix<double, n, dim> flux(bool primed) const {
         const std::vector<Block>& weight = primed ? wm_ : w_;
         Block S[n][dim] = {};
-        for (std::size_t k = 0; k < weight.size(); ++k) {
+        for (std::size_t k = 0; k < blocks_; ++k) {
             Block wp[n];
             wp[0] = weight[k];
             unrolled<dim>([&](auto d) MSPH_INLINE { wp[d() + 1] = wp[0] * y_[d()][k]; });
@@ -200,7 +203,7 @@ private:
         return a;
     }
 
-    std::size_t count_ = 0;
+    std::size_t count_ = 0, blocks_ = 0;  // neighbours, and the blocks they fill
     std::vector<Block> w_, wm_, y_[dim], u_[dim];
 };
 
