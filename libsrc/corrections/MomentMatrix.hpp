@@ -120,8 +120,7 @@ struct NeighbourhoodSums {
     using Block = double __attribute__((vector_size(lanes * sizeof(double))));
 
     //- Room for k neighbours (whole blocks); the contents are the caller's to write. The arrays only
-    //  grow: resized to each particle's count, they were zeroed where they grew (memset, 1.7% of a
-    //  2D mSPH-T-K step).
+    //  grow (resized to each particle's count, they were zeroed wherever they grew back).
     void resize(std::size_t k) {
         count_ = k;
         blocks_ = (k + lanes - 1) / lanes;
