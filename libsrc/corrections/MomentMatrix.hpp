@@ -123,9 +123,8 @@ struct NeighbourhoodSums {
     //  grow (resized to each particle's count, they were zeroed wherever they grew back).
     void resize(std::size_t k) {
         count_ = k;
-        blocks_ = (k + lanes - 1) / lanes;
-        if (w_.size() < blocks_)
-            for (auto* v : arrays()) v->resize(blocks_);
+        if (w_.size() < blocks())
+            for (auto* v : arrays()) v->resize(blocks());
     }
     std::size_t size() const { return count_; }
     double* w() { return data(w_); }
@@ -134,7 +133,7 @@ struct NeighbourhoodSums {
     double* u(int d) { return data(u_[d]); }
     //- Zero the last block beyond size(): those lanes add nothing.
     void pad() {
-        const std::size_t end = (count_ + lanes - 1) / lanes * lanes;
+        const std::size_t end = blocks() * lanes;
         for (auto* v : arrays())
             for (std::size_t k = count_; k < end; ++k) data(*v)[k] = 0;
     }
@@ -150,7 +149,7 @@ struct NeighbourhoodSums {
     SymmetricMoments<dim> moments() const {
         constexpr int size = SymmetricMoments<dim>::size;
         Block S[size] = {};
-        for (std::size_t k = 0; k < blocks_; ++k) {
+        for (std::size_t k = 0; k < blocks(); ++k) {
             Block p[n];
             p[0] = w_[k];  // row 0 carries w: S(0, j) = sum w p_j, S(i, j) = sum (w y_i) y_j
             unrolled<dim>([&](auto d) MSPH_INLINE { p[d() + 1] = y_[d()][k]; });
@@ -170,7 +169,7 @@ struct NeighbourhoodSums {
     Eigen::Matrix<double, n, dim> flux(bool primed) const {
         const std::vector<Block>& weight = primed ? wm_ : w_;
         Block S[n][dim] = {};
-        for (std::size_t k = 0; k < blocks_; ++k) {
+        for (std::size_t k = 0; k < blocks(); ++k) {
             Block wp[n];
             wp[0] = weight[k];
             unrolled<dim>([&](auto d) MSPH_INLINE { wp[d() + 1] = wp[0] * y_[d()][k]; });
@@ -202,7 +201,10 @@ private:
         return a;
     }
 
-    std::size_t count_ = 0, blocks_ = 0;  // neighbours, and the blocks they fill
+    //- The blocks the neighbours fill.
+    std::size_t blocks() const { return (count_ + lanes - 1) / lanes; }
+
+    std::size_t count_ = 0;
     std::vector<Block> w_, wm_, y_[dim], u_[dim];
 };
 

@@ -322,8 +322,13 @@ LatticeStability latticeStability(const SmoothingKernel& kernel, int dim, double
 }
 
 std::string latticeWarning(const std::string& kernel, int dim, double hdx, const std::string& viscosityModel,
-                           PressureForm form) {
+                           PressureForm form, double pairDamping) {
     if (viscosityModel == "artificial") return "";
+    // measured: tutorials/stillWater2D, doc/stability.md
+    const std::string damping = pairDamping > 0 ? "\n  pairDamping (on in this case) damps the rearrangement in part: in 2D "
+                                                  "still water a square lattice stayed below 0.5% of sqrt(g d), in 3D a "
+                                                  "cubic one reached 2.5%."
+                                                : "";
     const auto* f = SmoothingKernel::table().find(kernel);
     if (!f) return "";
     const LatticeStability s = latticeStability(*(*f)(dim), dim, hdx, form);
@@ -336,7 +341,7 @@ std::string latticeWarning(const std::string& kernel, int dim, double hdx, const
                       "lattice at rest under pressure p, and the %s model does not damp it: water at rest "
                       "disorders and moves (README, Stability).",
                       viscosityModel.c_str());
-        return head;
+        return head + damping;
     }
     std::snprintf(head, sizeof head,
                   "Warning: kernel %s with hdx %g (system/msphSchemes): with %s pressure force a %s lattice of "
@@ -369,7 +374,7 @@ std::string latticeWarning(const std::string& kernel, int dim, double hdx, const
     if (!choices.empty())
         text += "\n  The lattice is stable in " + std::to_string(dim) + "D with" + choices +
                 " (the bulk only: walls and surface can still move the water).";
-    return text;
+    return text + damping;
 }
 
 }  // namespace msph

@@ -87,8 +87,9 @@ Eigen::MatrixXd latticeStiffness(const SmoothingKernel& kernel, double hdx, Pres
 //- A warning for a case whose kernel and hdx do not hold the lattice at rest with its
 //  pressure form and whose viscosity model does not damp it; empty where the lattice is
 //  stable or the model is artificial viscosity. Names the stable hdx of each registered
-//  kernel nearest to hdx, for the same form.
+//  kernel nearest to hdx, for the same form, and with pairDamping (its alpha) > 0 what the
+//  pair damping was measured to do to the motion.
 std::string latticeWarning(const std::string& kernel, int dim, double hdx, const std::string& viscosityModel,
-                           PressureForm form = PressureForm::plain);
+                           PressureForm form = PressureForm::plain, double pairDamping = 0);
 
 }  // namespace msph

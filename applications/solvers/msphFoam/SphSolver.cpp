@@ -80,10 +80,8 @@ SphSolver<dim>::SphSolver(const std::string& caseDir, const Dictionary& controlD
     pass_ = InteractionPass<dim>::New(s_, schemes, turbulence);
     warnings_ = latticeWarning(s_.kernel, dim, s_.h / s_.dx, turbulence.get<std::string>("model"),
                                pressureForm(pass_->usesMomentMatrices(),
-                                            schemes.getOrDefault<std::string>("momentumGradient", "consistent")));
-    if (!warnings_.empty() && s_.pairDamping > 0)  // measured: tutorials/stillWater2D, doc/stability.md
-        warnings_ += "\n  pairDamping (on in this case) damps the rearrangement in part: in 2D still water a square "
-                     "lattice stayed below 0.5% of sqrt(g d), in 3D a cubic one reached 2.5%.";
+                                            schemes.getOrDefault<std::string>("momentumGradient", "consistent")),
+                               s_.pairDamping);
     if (pass_->usesMomentMatrices() && s_.minReciprocalCondition < lopsidedCondition) {
         char buf[400];
         std::snprintf(buf, sizeof buf,
