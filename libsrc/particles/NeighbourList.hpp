@@ -1,7 +1,8 @@
 // mSPH: one Verlet neighbour list, shared by every pass until its skin is used up.
 //
 // At a build, each particle a lists every b with |x_ab| < R, R = (the largest
-// kernel support at the build) + skin, found through a cell list of side R.
+// kernel support at the build) + skin, found through a cell list of side R
+// (in 3D, for a fluid a, through its half cells: CellList::forEachAccepted).
 // Boundary-boundary pairs are left out: no model needs them (fixed walls
 // exchange nothing with each other). Between builds the list still holds
 // every pair within the current support r_s as long as
@@ -80,6 +81,7 @@ public:
         order_ = cells_.cellOrder();
         P.permute(order_);
         cells_.particlesWereSorted();
+        cells_.buildHalfCells(P.x);
         list(P);
         return order_;
     }
@@ -88,6 +90,7 @@ public:
     void build(const ParticleSet<dim>& P, double support) {
         radius_ = support + skin_;
         cells_.build(P.x, radius_);
+        cells_.buildHalfCells(P.x);
         list(P);
     }
 
@@ -174,13 +177,13 @@ public:
 
     long builds() const { return builds_; }
     const CellList<dim>& cells() const { return cells_; }
-    //- Bytes held per particle (list, offsets, cells, positions at the build).
+    //- Bytes held per particle (list, offsets, cells and half cells, positions at the build).
     double bytesPerParticle() const {
         const double n = std::max<double>(1, static_cast<double>(start_.size()));
         double listed = 0;
         for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(Word));
         return (listed + (start_.capacity() + end_.capacity() + upper_.capacity()) * sizeof(std::uint32_t) +
-                xBuild_.capacity() * sizeof(BuildPosition)) / n + 2 * sizeof(std::size_t);
+                xBuild_.capacity() * sizeof(BuildPosition) + cells_.halfCellBytes()) / n + 2 * sizeof(std::size_t);
     }
 
 private:
@@ -202,6 +205,7 @@ private:
             std::vector<std::uint32_t> listed;  // one particle's neighbours, then encoded
             listed.reserve(256);
             std::vector<Word> own;
+            typename CellList<dim>::Walk walk;  // the cell list's scratch
 #pragma omp for schedule(dynamic, 1)
             for (std::size_t block = 0; block < blocks; ++block) {
                 // the block's buffer is held in this thread's own vector while it is filled: the vectors
@@ -216,12 +220,21 @@ private:
                     const bool fluidA = P.type[a] == fluid;
                     std::size_t lower = 0;  // how many come before a in (cell, index) order
                     listed.clear();
-                    cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
-                        if (!(fluidA || P.type[b] == fluid) || (x_a - P.x[b]).squaredNorm() >= R2) return;
+                    const auto emit = [&](std::size_t b) MSPH_INLINE {
                         listed.push_back(static_cast<std::uint32_t>(b));
                         const std::size_t cell_b = cells_.cellOf(b);  // candidates come in (cell, index) order
                         if (cell_b < cell_a || (cell_b == cell_a && b <= a)) lower = listed.size();
-                    });
+                    };
+                    const auto near = [&](std::size_t b) MSPH_INLINE { return !((x_a - P.x[b]).squaredNorm() >= R2); };
+                    if (fluidA) {
+                        cells_.forEachAccepted(a, x_a, radius_, near, emit, walk);
+                    } else {
+                        // a wall particle lists only fluid: most of its candidates are walls, which a
+                        // branch on the type skips at less cost than the half cells' distance tests
+                        cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
+                            if (P.type[b] == fluid && near(b)) emit(b);
+                        });
+                    }
                     start_[a] = static_cast<std::uint32_t>(own.size());
                     upper_[a] = static_cast<std::uint32_t>(encodeList(own, listed, lower, a));
                     end_[a] = static_cast<std::uint32_t>(own.size());

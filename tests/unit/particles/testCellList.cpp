@@ -245,3 +245,68 @@ TEST(NeighbourList, FluidSharesAreEqualWhereTheFluidIsAtOneEnd) {
         EXPECT_EQ(next, P.size()) << T << " threads: the shares miss the end";
     }
 }
+
+// The list's build visits only the half cells that reach within the radius
+// (CellList::forEachAccepted) and lists each particle's neighbours in the order of
+// the whole-cell walk, entry for entry: the pair sums, and so every result, are
+// those of that walk. Checked for sorted and unsorted builds (the order within a
+// cell is then not the index order), on random points, on points exactly on cell
+// and half-cell faces at exactly the radius from each other, in a cluster (many
+// candidates per cell) and in a box too sparse for half cells (the walk itself).
+namespace {
+
+template <int dim>
+void listsInWholeCellOrder(ParticleSet<dim> P, double support, double skin, bool sorted) {
+    NeighbourList<dim> list(skin);
+    if (sorted)
+        list.buildSorted(P, support);
+    else
+        list.build(P, support);
+    const double R = support + skin;
+    std::size_t pairs = 0;
+    for (std::size_t a = 0; a < P.size(); ++a) {
+        std::vector<std::size_t> expected, found;
+        list.cells().forEachCandidate(a, [&](std::size_t b) {
+            if ((P.x[a] - P.x[b]).squaredNorm() < R * R && (P.type[a] == fluid || P.type[b] == fluid)) expected.push_back(b);
+        });
+        list.forEach(a, [&](std::size_t b) { found.push_back(b); });
+        ASSERT_EQ(found, expected) << "particle " << a << (sorted ? " (sorted build)" : " (unsorted build)");
+        pairs += expected.size();
+    }
+    EXPECT_GT(pairs, 4 * P.size()) << "the test must have neighbours to find";
+}
+
+template <int dim>
+ParticleSet<dim> particlesAt(const std::vector<Vector<dim>>& points, unsigned seed) {
+    ParticleSet<dim> P;
+    std::mt19937 gen(seed);
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), gen);  // an index order unrelated to the cells
+    for (std::size_t i : order) P.add(points[i], Vector<dim>::Zero(), 1000, 1, gen() % 3 == 0 ? boundary : fluid);
+    return P;
+}
+
+template <int dim>
+void halfCellCases() {
+    const double support = dim == 2 ? 0.04 : 0.1;
+    for (bool sorted : {true, false}) {
+        listsInWholeCellOrder(particlesAt(randomPoints<dim>(dim == 2 ? 3000 : 4000, 1.0, 21), 22), support, 0.2 * support, sorted);
+        // faces: a lattice of spacing R / 4, so that points lie on cell and half-cell faces and at
+        // exactly R, R / 2 ... from each other
+        listsInWholeCellOrder(particlesAt(edgePoints<dim>(0.5 * support, dim == 2 ? 60 : 18), 23), support, 0, sorted);
+        // a cluster: most points in a few cells (hundreds of candidates per cell)
+        auto cluster = randomPoints<dim>(3000, 0.05, 24);
+        for (const auto& x : randomPoints<dim>(300, 1.0, 25)) cluster.push_back(x);
+        listsInWholeCellOrder(particlesAt(cluster, 26), 0.02, 0.004, sorted);
+        // too sparse for half cells: two clumps far apart
+        auto sparse = randomPoints<dim>(400, 0.1, 27);
+        for (auto x : randomPoints<dim>(400, 0.1, 28)) sparse.push_back(x + Vector<dim>::Constant(5.0));
+        listsInWholeCellOrder(particlesAt(sparse, 29), 0.02, 0.004, sorted);
+    }
+}
+
+}  // namespace
+
+TEST(NeighbourList, HalfCellsListInTheWholeCellOrder2D) { halfCellCases<2>(); }
+TEST(NeighbourList, HalfCellsListInTheWholeCellOrder3D) { halfCellCases<3>(); }
