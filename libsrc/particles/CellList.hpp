@@ -106,6 +106,18 @@ public:
         forEachAround(coordsOf(cellOf_[a]), f);
     }
 
+    //- As forEachCandidate, skipping the cells that `marked` (a byte per cell) does not flag.
+    template <class F>
+    void forEachCandidateMarked(std::size_t a, const std::vector<std::uint8_t>& marked, F&& f) const {
+        forEachRowAround(coordsOf(cellOf_[a]), [&](std::size_t first, std::size_t last) MSPH_INLINE {
+            for (std::size_t cell = first; cell <= last; ++cell)
+                if (marked[cell])
+                    for (std::size_t s = cellStart_[cell]; s < cellStart_[cell + 1]; ++s) f(sorted_[s]);
+        });
+    }
+
+    std::size_t cellCount() const { return cellStart_.size() - 1; }
+
     //- As above, around an arbitrary point.
     template <class F>
     void forEachCandidateNear(const Vector<dim>& p, F&& f) const {
@@ -312,6 +324,15 @@ private:
 
     template <class F>
     void forEachAround(const Coords& c, F& f) const {
+        forEachRowAround(c, [&](std::size_t first, std::size_t last) MSPH_INLINE {
+            for (std::size_t s = cellStart_[first]; s < cellStart_[last + 1]; ++s) f(sorted_[s]);
+        });
+    }
+
+    //- Call row(first, last) for each row [first, last] of the 3^dim cells around c (cells along
+    //  the fastest axis are consecutive: one contiguous range per row), in cell order.
+    template <class Row>
+    MSPH_INLINE void forEachRowAround(const Coords& c, Row&& row) const {
         // bounds along axes_[0] (fastest), axes_[1], axes_[2]
         std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, n[3] = {1, 1, 1};
         for (int k = 0; k < dim; ++k) {
@@ -322,10 +343,8 @@ private:
         }
         for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
             for (std::int64_t j = lo[1]; j <= hi[1]; ++j) {
-                // cells along the fastest axis are consecutive: one contiguous range per row
-                const std::size_t row = static_cast<std::size_t>(k * n[1] + j);
-                const std::size_t first = row * n[0] + lo[0], last = row * n[0] + hi[0];
-                for (std::size_t s = cellStart_[first]; s < cellStart_[last + 1]; ++s) f(sorted_[s]);
+                const std::size_t r = static_cast<std::size_t>(k * n[1] + j);
+                row(r * n[0] + lo[0], r * n[0] + hi[0]);
             }
     }
 

@@ -183,7 +183,8 @@ public:
         double listed = 0;
         for (const auto& block : blocks_) listed += static_cast<double>(block.capacity() * sizeof(Word));
         return (listed + (start_.capacity() + end_.capacity() + upper_.capacity()) * sizeof(std::uint32_t) +
-                xBuild_.capacity() * sizeof(BuildPosition) + cells_.halfCellBytes()) / n + 2 * sizeof(std::size_t);
+                xBuild_.capacity() * sizeof(BuildPosition) + cells_.halfCellBytes() + fluidCells_.capacity()) / n +
+               2 * sizeof(std::size_t);
     }
 
 private:
@@ -200,6 +201,11 @@ private:
         start_.resize(n);
         end_.resize(n);
         upper_.resize(n);
+        if constexpr (dim == 3) {  // the cells that hold fluid, for the walls' lists
+            fluidCells_.assign(cells_.cellCount(), 0);
+            for (std::size_t a = 0; a < n; ++a)
+                if (P.type[a] == fluid) fluidCells_[cells_.cellOf(a)] = 1;
+        }
 #pragma omp parallel
         {
             std::vector<std::uint32_t> listed;  // one particle's neighbours, then encoded
@@ -230,10 +236,16 @@ private:
                         cells_.forEachAccepted(a, x_a, radius_, near, emit, walk);
                     } else {
                         // a wall particle lists only fluid: most of its candidates are walls, which a
-                        // branch on the type skips at less cost than the half cells' distance tests
-                        cells_.forEachCandidate(a, [&](std::size_t b) MSPH_INLINE {
+                        // branch on the type skips at less cost than the half cells' distance tests;
+                        // in 3D the cells without fluid are not visited (in 2D that made the build of
+                        // a case with few walls 15% slower, benchInteractionPass)
+                        const auto fluidNear = [&](std::size_t b) MSPH_INLINE {
                             if (P.type[b] == fluid && near(b)) emit(b);
-                        });
+                        };
+                        if constexpr (dim == 3)
+                            cells_.forEachCandidateMarked(a, fluidCells_, fluidNear);
+                        else
+                            cells_.forEachCandidate(a, fluidNear);
                     }
                     start_[a] = static_cast<std::uint32_t>(own.size());
                     upper_[a] = static_cast<std::uint32_t>(encodeList(own, listed, lower, a));
@@ -343,6 +355,7 @@ private:
     std::vector<std::uint32_t> start_, end_; // per particle, its words in its block's buffer
     std::vector<std::uint32_t> upper_;       // per particle, the first word after it in (cell, index) order
     std::vector<std::size_t> fluidBefore_;   // fluid particles in the blocks before each block
+    std::vector<std::uint8_t> fluidCells_;   // per cell of the build, whether it holds fluid
     using BuildPosition = Eigen::Matrix<float, dim, 1>;
     std::vector<BuildPosition> xBuild_;  // positions at the build from cells_.origin()
     double buildRounding_ = 0;           // the largest |x - xBuild_| at the build

@@ -250,9 +250,10 @@ TEST(NeighbourList, FluidSharesAreEqualWhereTheFluidIsAtOneEnd) {
 // (CellList::forEachAccepted) and lists each particle's neighbours in the order of
 // the whole-cell walk, entry for entry: the pair sums, and so every result, are
 // those of that walk. Checked for sorted and unsorted builds (the order within a
-// cell is then not the index order), on random points, on points exactly on cell
-// and half-cell faces at exactly the radius from each other, in a cluster (many
-// candidates per cell) and in a box too sparse for half cells (the walk itself).
+// cell is then not the index order), on random points, with walls alone over
+// half the box (a wall particle's build skips the cells without fluid), on points
+// exactly on cell and half-cell faces at exactly the radius from each other, in a
+// cluster (many candidates per cell) and in a box too sparse for half cells.
 namespace {
 
 template <int dim>
@@ -276,14 +277,17 @@ void listsInWholeCellOrder(ParticleSet<dim> P, double support, double skin, bool
     EXPECT_GT(pairs, 4 * P.size()) << "the test must have neighbours to find";
 }
 
+//- Particles at the points in a random index order, one in three a wall particle; with
+//  `wallsAbove`, every particle above that x[0] is (walls far from any fluid).
 template <int dim>
-ParticleSet<dim> particlesAt(const std::vector<Vector<dim>>& points, unsigned seed) {
+ParticleSet<dim> particlesAt(const std::vector<Vector<dim>>& points, unsigned seed, double wallsAbove = 1e30) {
     ParticleSet<dim> P;
     std::mt19937 gen(seed);
     std::vector<std::size_t> order(points.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), gen);  // an index order unrelated to the cells
-    for (std::size_t i : order) P.add(points[i], Vector<dim>::Zero(), 1000, 1, gen() % 3 == 0 ? boundary : fluid);
+    for (std::size_t i : order)
+        P.add(points[i], Vector<dim>::Zero(), 1000, 1, gen() % 3 == 0 || points[i][0] > wallsAbove ? boundary : fluid);
     return P;
 }
 
@@ -292,6 +296,8 @@ void halfCellCases() {
     const double support = dim == 2 ? 0.04 : 0.1;
     for (bool sorted : {true, false}) {
         listsInWholeCellOrder(particlesAt(randomPoints<dim>(dim == 2 ? 3000 : 4000, 1.0, 21), 22), support, 0.2 * support, sorted);
+        // walls alone over half the box: their cells hold no fluid
+        listsInWholeCellOrder(particlesAt(randomPoints<dim>(dim == 2 ? 3000 : 4000, 1.0, 30), 31, 0.5), support, 0.2 * support, sorted);
         // faces: a lattice of spacing R / 4, so that points lie on cell and half-cell faces and at
         // exactly R, R / 2 ... from each other
         listsInWholeCellOrder(particlesAt(edgePoints<dim>(0.5 * support, dim == 2 ? 60 : 18), 23), support, 0, sorted);
