@@ -189,23 +189,16 @@ public:
         if (cellOf_[a] != walk.cell) {  // a sorted build's particles come cell by cell
             walk.cell = cellOf_[a];
             const Coords c = coordsOf(walk.cell);
-            std::int64_t n[3] = {1, 1, 1};
-            for (int k = 0; k < dim; ++k) {
-                const int d = axes_[k];
-                lo[k] = std::max<std::int64_t>(c[d] - 1, 0);
-                hi[k] = std::min<std::int64_t>(c[d] + 1, dims_[d] - 1);
-                n[k] = dims_[d];
-            }
+            std::int64_t n[3];
+            window(c, lo, hi, n);
             // the rows of whole cells (along axes_[0]) in the order forEachAround visits them
             walk.rows = 0;
             walk.word[0] = 0;
-            for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
-                for (std::int64_t j = lo[1]; j <= hi[1]; ++j, ++walk.rows) {
-                    const std::size_t row = static_cast<std::size_t>(k * n[1] + j);
-                    walk.first[walk.rows] = cellStart_[row * n[0] + lo[0]];
-                    const std::size_t last = cellStart_[row * n[0] + hi[0] + 1];
-                    walk.word[walk.rows + 1] = walk.word[walk.rows] + (last - walk.first[walk.rows] + 63) / 64;
-                }
+            forEachRowAround(c, [&](std::size_t first, std::size_t last) MSPH_INLINE {
+                walk.first[walk.rows] = cellStart_[first];
+                walk.word[walk.rows + 1] = walk.word[walk.rows] + (cellStart_[last + 1] - cellStart_[first] + 63) / 64;
+                ++walk.rows;
+            });
             if (walk.bits.size() < walk.word[walk.rows]) walk.bits.resize(walk.word[walk.rows]);
         }
         std::uint64_t* const bits = walk.bits.data();
@@ -228,7 +221,7 @@ public:
         std::int64_t z0 = 0, z1 = 0, y0, y1;
         if constexpr (dim == 3) halfRange(2, q[2] - reach, q[2] + reach, z0, z1);
         halfRange(1, q[1] - reach, q[1] + reach, y0, y1);
-        double gy2[8];  // at most 5 half rows: a radius of at most two half cells
+        double gy2[8];  // at most 6 half rows: the window of 3 cells
         for (std::int64_t hy = y0; hy <= y1; ++hy) gy2[hy - y0] = gap(1, hy) * gap(1, hy);
         for (std::int64_t hz = z0; hz <= z1; ++hz) {
             double gz = 0;
@@ -329,18 +322,26 @@ private:
         });
     }
 
-    //- Call row(first, last) for each row [first, last] of the 3^dim cells around c (cells along
-    //  the fastest axis are consecutive: one contiguous range per row), in cell order.
-    template <class Row>
-    MSPH_INLINE void forEachRowAround(const Coords& c, Row&& row) const {
-        // bounds along axes_[0] (fastest), axes_[1], axes_[2]
-        std::int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, n[3] = {1, 1, 1};
+    //- The cells around c along axes_[0] (fastest), axes_[1], axes_[2]: [lo, hi] of n (1 beyond dim).
+    MSPH_INLINE void window(const Coords& c, std::int64_t* lo, std::int64_t* hi, std::int64_t* n) const {
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = hi[k] = 0;
+            n[k] = 1;
+        }
         for (int k = 0; k < dim; ++k) {
             const int d = axes_[k];
             lo[k] = std::max<std::int64_t>(c[d] - 1, 0);
             hi[k] = std::min<std::int64_t>(c[d] + 1, dims_[d] - 1);
             n[k] = dims_[d];
         }
+    }
+
+    //- Call row(first, last) for each row [first, last] of the 3^dim cells around c (cells along
+    //  the fastest axis are consecutive: one contiguous range per row), in cell order.
+    template <class Row>
+    MSPH_INLINE void forEachRowAround(const Coords& c, Row&& row) const {
+        std::int64_t lo[3], hi[3], n[3];
+        window(c, lo, hi, n);
         for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
             for (std::int64_t j = lo[1]; j <= hi[1]; ++j) {
                 const std::size_t r = static_cast<std::size_t>(k * n[1] + j);
