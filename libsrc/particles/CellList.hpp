@@ -46,7 +46,6 @@ public:
     void build(const std::vector<Vector<dim>>& x, double cellSize, const std::vector<std::int64_t>* key = nullptr) {
         const std::size_t n = x.size();
         cellSize_ = cellSize;
-        inCellOrder_ = false;
         Vector<dim> lo = Vector<dim>::Constant(0), hi = Vector<dim>::Constant(0);
         if (n) lo = hi = x[0];
         for (const auto& xa : x) {
@@ -96,7 +95,6 @@ public:
         for (std::size_t i = 0; i < sorted_.size(); ++i) cellOf[i] = cellOf_[sorted_[i]];
         cellOf_.swap(cellOf);
         std::iota(sorted_.begin(), sorted_.end(), 0);
-        inCellOrder_ = true;
     }
 
     //- Call f(b) for every particle b binned in the 3^dim cells around the
@@ -237,24 +235,18 @@ public:
                 const std::size_t bit0 = walk.word[r] * 64 - walk.first[r];  // bit of position k: k + bit0
                 const std::size_t halfRow = static_cast<std::size_t>(hz * hn1 + hy) * static_cast<std::size_t>(hn0);
                 // the positions increase within each half cell: the word being marked is held in a register
-                const auto mark = [&](auto particleAt) MSPH_INLINE {
-                    std::size_t at = walk.word[r];
-                    std::uint64_t marks = 0;
-                    for (std::uint32_t m = halfStart_[halfRow + x0], end = halfStart_[halfRow + x1 + 1]; m < end; ++m) {
-                        const std::size_t k = halfPos_[m], bit = k + bit0;
-                        if ((bit >> 6) != at) [[unlikely]] {
-                            bits[at] |= marks;
-                            marks = 0;
-                            at = bit >> 6;
-                        }
-                        marks |= static_cast<std::uint64_t>(accept(particleAt(k))) << (bit & 63);
+                std::size_t at = walk.word[r];
+                std::uint64_t marks = 0;
+                for (std::uint32_t m = halfStart_[halfRow + x0], end = halfStart_[halfRow + x1 + 1]; m < end; ++m) {
+                    const std::size_t k = halfPos_[m], bit = k + bit0;
+                    if ((bit >> 6) != at) [[unlikely]] {
+                        bits[at] |= marks;
+                        marks = 0;
+                        at = bit >> 6;
                     }
-                    bits[at] |= marks;
-                };
-                if (inCellOrder_)  // a sorted build: position k holds particle k
-                    mark([](std::size_t k) MSPH_INLINE { return k; });
-                else
-                    mark([&](std::size_t k) MSPH_INLINE { return sorted_[k]; });
+                    marks |= static_cast<std::uint64_t>(accept(sorted_[k])) << (bit & 63);
+                }
+                bits[at] |= marks;
             }
         }
         for (int r = 0; r < walk.rows; ++r)
@@ -356,7 +348,6 @@ private:
     std::vector<std::size_t> cellOf_;     // cell each particle was binned in
     std::vector<std::size_t> cellStart_;  // CSR offsets into sorted_
     std::vector<std::size_t> sorted_;     // particle indices by cell
-    bool inCellOrder_ = false;            // sorted_ is 0, 1, 2, ... (particlesWereSorted)
     Coords halfDims_{};                   // half cells per axis (buildHalfCells)
     std::vector<std::uint32_t> halfStart_;  // CSR offsets into halfPos_, per half cell (empty: none)
     std::vector<std::uint32_t> halfPos_;    // positions of the cell order by half cell, increasing in each
