@@ -272,6 +272,9 @@ public:
     //  binned in 3^dim neighbouring cells lie in the same or adjacent slabs.
     std::size_t slabs() const { return static_cast<std::size_t>(dims_[axes_[dim - 1]]); }
     std::size_t slabOf(std::size_t a) const { return cellOf_[a] / cellsPerSlab(); }
+    //- The position in cell order of slab s's first particle (slabStart(slabs()) is the count);
+    //  after a sorted build, its index.
+    std::size_t slabStart(std::size_t s) const { return cellStart_[s * cellsPerSlab()]; }
     //- Call f(a) for every particle binned in slab s, in cell order.
     template <class F>
     void forEachInSlab(std::size_t s, F&& f) const {

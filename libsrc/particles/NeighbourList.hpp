@@ -128,29 +128,69 @@ public:
     //  write into it) are done. Each particle of slab s then receives the
     //  contributions of slab s - 1's owners and of its own in the same order as
     //  if all even slabs ran before all odd ones, whatever the thread count and
-    //  schedule, with no barrier between the two: a thread that has run out of
-    //  even slabs takes an odd one as soon as its two neighbours are done (two
-    //  phases of whole slabs left one of two threads waiting for the last slab).
-    //  Threads claim slabs in the order evens, then odds, so every slab waited
-    //  for has been claimed by a thread that is running it without waiting.
+    //  schedule, with no barrier between the two.
+    //  Each thread has a share of consecutive slabs, the same at every call
+    //  until the next build (an equal part of the upper lists' words), so that
+    //  a particle's data stay in one core's cache from pass to pass: taken
+    //  from a shared counter, the slabs went to either thread at random and
+    //  the two-thread 2D step at 1e4 particles ran 1.47x one thread instead of
+    //  1.7x (doc/speed.md). A thread runs its even slabs, then claims those
+    //  left of the others' shares, from their ends back (a thread slowed by
+    //  other work is relieved), then the same for the odd slabs; a slab runs
+    //  once, on the thread that claims it first. So every even slab has been
+    //  claimed by a running thread, which does not wait, before any thread
+    //  waits for one.
     template <class F>
     void forEachOwner(F&& owner) const {
-        const std::size_t slabs = cells_.slabs(), evens = (slabs + 1) / 2;
-        std::vector<std::atomic<int>> done(slabs);  // zero (C++20 value-initialises atomics)
-        std::atomic<std::size_t> next{0};
+        const std::size_t slabs = cells_.slabs(), n = cells_.slabStart(slabs);
+        // zero (C++20 value-initialises atomics)
+        std::vector<std::atomic<int>> done(slabs), claimed(slabs);
         const auto await = [](const std::atomic<int>& flag) {
             while (!flag.load(std::memory_order_acquire)) flag.wait(0, std::memory_order_acquire);
         };
 #pragma omp parallel
-        for (std::size_t i; (i = next.fetch_add(1, std::memory_order_relaxed)) < slabs;) {
-            const std::size_t s = i < evens ? 2 * i : 2 * (i - evens) + 1;
-            if (s % 2 == 1) {
-                await(done[s - 1]);
-                if (s + 1 < slabs) await(done[s + 1]);
+        {
+            // thread t's slabs: a share of the upper lists' words, rounded to the first slab that
+            // starts at or after it (the words by blocks of the list, spread evenly within a block)
+            const std::size_t T = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
+            const auto firstSlab = [&](std::size_t k) -> std::size_t {
+                if (k == 0) return 0;
+                const double target = static_cast<double>(upperBefore_.back()) * k / T;
+                const std::size_t block = std::upper_bound(upperBefore_.begin(), upperBefore_.end(), target) - upperBefore_.begin() - 1;
+                const double inBlock = static_cast<double>(upperBefore_[std::min(block + 1, upperBefore_.size() - 1)] - upperBefore_[block]);
+                const double part = inBlock > 0 ? (target - static_cast<double>(upperBefore_[block])) / inBlock : 0;
+                const std::size_t begin = std::min(n, block * blockSize + static_cast<std::size_t>(part * blockSize));
+                std::size_t lo = 0, hi = slabs;
+                while (lo < hi) {
+                    const std::size_t mid = (lo + hi) / 2;
+                    if (cells_.slabStart(mid) < begin) lo = mid + 1;
+                    else hi = mid;
+                }
+                return lo;
+            };
+            const auto share = [&](std::size_t u) {  // [first, last) slabs of thread u
+                return std::pair<std::size_t, std::size_t>{firstSlab(u), u + 1 == T ? slabs : firstSlab(u + 1)};
+            };
+            const auto run = [&](std::size_t s) __attribute__((noinline)) {  // one copy of the owner loop
+                if (claimed[s].exchange(1, std::memory_order_relaxed)) return;  // another thread's
+                if (s % 2 == 1) {
+                    await(done[s - 1]);
+                    if (s + 1 < slabs) await(done[s + 1]);
+                }
+                cells_.forEachInSlab(s, owner);
+                done[s].store(1, std::memory_order_release);
+                done[s].notify_all();
+            };
+            const auto [first, last] = share(t);
+            for (std::size_t parity = 0; parity < 2; ++parity) {
+                // its own slabs of this parity in order, then what is left of the others', each from its end
+                for (std::size_t s = first + (first % 2 != parity); s < last; s += 2) run(s);
+                for (std::size_t k = 1; k < T; ++k) {
+                    const auto [from, to] = share((t + k) % T);
+                    for (std::size_t s = to; s-- > from;)
+                        if (s % 2 == parity) run(s);
+                }
             }
-            cells_.forEachInSlab(s, owner);
-            done[s].store(1, std::memory_order_release);
-            done[s].notify_all();
         }
     }
 
@@ -198,6 +238,7 @@ private:
         const std::size_t blocks = (n + blockSize - 1) / blockSize;
         blocks_.resize(blocks);
         fluidBefore_.assign(blocks + 1, 0);
+        upperBefore_.assign(blocks + 1, 0);
         start_.resize(n);
         end_.resize(n);
         upper_.resize(n);
@@ -219,7 +260,7 @@ private:
                 // (and counting fluid into one array) took the two-thread build 2x the CPU time of one
                 own.swap(blocks_[block]);
                 own.clear();
-                std::size_t fluidHere = 0;
+                std::size_t fluidHere = 0, upperHere = 0;
                 for (std::size_t a = block * blockSize, last = std::min(n, a + blockSize); a < last; ++a) {
                     const std::size_t cell_a = cells_.cellOf(a);
                     const Vector<dim> x_a = P.x[a];
@@ -251,8 +292,10 @@ private:
                     upper_[a] = static_cast<std::uint32_t>(encodeList(own, listed, lower, a));
                     end_[a] = static_cast<std::uint32_t>(own.size());
                     fluidHere += fluidA;
+                    upperHere += end_[a] - upper_[a];
                 }
                 fluidBefore_[block + 1] = fluidHere;
+                upperBefore_[block + 1] = upperHere;
                 // push_back's doubling can leave a block up to twice its size (+170 bytes per particle
                 // in 3D): keep at most 1/8 spare, re-allocated with 1/16 spare for the next build's growth
                 if (own.capacity() > own.size() + own.size() / 8) {
@@ -265,6 +308,7 @@ private:
             }
         }
         std::partial_sum(fluidBefore_.begin(), fluidBefore_.end(), fluidBefore_.begin());
+        std::partial_sum(upperBefore_.begin(), upperBefore_.end(), upperBefore_.begin());
         // the positions at the build from the cells' origin, in single precision: valid() adds the
         // largest rounding to the displacement, so it never passes a list the exact test would not
         xBuild_.resize(n);
@@ -355,6 +399,7 @@ private:
     std::vector<std::uint32_t> start_, end_; // per particle, its words in its block's buffer
     std::vector<std::uint32_t> upper_;       // per particle, the first word after it in (cell, index) order
     std::vector<std::size_t> fluidBefore_;   // fluid particles in the blocks before each block
+    std::vector<std::size_t> upperBefore_;   // words above the owner (forEachUpper's) in the blocks before each block
     std::vector<std::uint8_t> fluidCells_;   // per cell of the build, whether it holds fluid
     using BuildPosition = Eigen::Matrix<float, dim, 1>;
     std::vector<BuildPosition> xBuild_;  // positions at the build from cells_.origin()
