@@ -155,6 +155,7 @@ public:
             const std::size_t T = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
             const auto firstSlab = [&](std::size_t k) -> std::size_t {
                 if (k == 0) return 0;
+                if (upperBefore_.empty()) return slabs;  // no build yet: thread 0 has them all
                 const double target = static_cast<double>(upperBefore_.back()) * k / T;
                 const std::size_t block = std::upper_bound(upperBefore_.begin(), upperBefore_.end(), target) - upperBefore_.begin() - 1;
                 const double inBlock = static_cast<double>(upperBefore_[std::min(block + 1, upperBefore_.size() - 1)] - upperBefore_[block]);
