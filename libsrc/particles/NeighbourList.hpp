@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <ranges>
 #include <vector>
 
 namespace msph {
@@ -142,7 +143,7 @@ public:
     //  waits for one.
     template <class F>
     void forEachOwner(F&& owner) const {
-        const std::size_t slabs = cells_.slabs(), n = cells_.slabStart(slabs);
+        const std::size_t slabs = cells_.slabs();
         // zero (C++20 value-initialises atomics)
         std::vector<std::atomic<int>> done(slabs), claimed(slabs);
         const auto await = [](const std::atomic<int>& flag) {
@@ -150,28 +151,8 @@ public:
         };
 #pragma omp parallel
         {
-            // thread t's slabs: a share of the upper lists' words, rounded to the first slab that
-            // starts at or after it (the words by blocks of the list, spread evenly within a block)
             const std::size_t T = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
-            const auto firstSlab = [&](std::size_t k) -> std::size_t {
-                if (k == 0) return 0;
-                if (upperBefore_.empty()) return slabs;  // no build yet: thread 0 has them all
-                const double target = static_cast<double>(upperBefore_.back()) * k / T;
-                const std::size_t block = std::upper_bound(upperBefore_.begin(), upperBefore_.end(), target) - upperBefore_.begin() - 1;
-                const double inBlock = static_cast<double>(upperBefore_[std::min(block + 1, upperBefore_.size() - 1)] - upperBefore_[block]);
-                const double part = inBlock > 0 ? (target - static_cast<double>(upperBefore_[block])) / inBlock : 0;
-                const std::size_t begin = std::min(n, block * blockSize + static_cast<std::size_t>(part * blockSize));
-                std::size_t lo = 0, hi = slabs;
-                while (lo < hi) {
-                    const std::size_t mid = (lo + hi) / 2;
-                    if (cells_.slabStart(mid) < begin) lo = mid + 1;
-                    else hi = mid;
-                }
-                return lo;
-            };
-            const auto share = [&](std::size_t u) {  // [first, last) slabs of thread u
-                return std::pair<std::size_t, std::size_t>{firstSlab(u), u + 1 == T ? slabs : firstSlab(u + 1)};
-            };
+            const std::vector<std::size_t> shares = ownerShares(T);  // thread u has [shares[u], shares[u + 1])
             const auto run = [&](std::size_t s) __attribute__((noinline)) {  // one copy of the owner loop
                 if (claimed[s].exchange(1, std::memory_order_relaxed)) return;  // another thread's
                 if (s % 2 == 1) {
@@ -182,17 +163,37 @@ public:
                 done[s].store(1, std::memory_order_release);
                 done[s].notify_all();
             };
-            const auto [first, last] = share(t);
             for (std::size_t parity = 0; parity < 2; ++parity) {
                 // its own slabs of this parity in order, then what is left of the others', each from its end
-                for (std::size_t s = first + (first % 2 != parity); s < last; s += 2) run(s);
+                for (std::size_t s = shares[t] + (shares[t] % 2 != parity); s < shares[t + 1]; s += 2) run(s);
                 for (std::size_t k = 1; k < T; ++k) {
-                    const auto [from, to] = share((t + k) % T);
-                    for (std::size_t s = to; s-- > from;)
+                    const std::size_t u = (t + k) % T;
+                    for (std::size_t s = shares[u + 1]; s-- > shares[u];)
                         if (s % 2 == parity) run(s);
                 }
             }
         }
+    }
+
+    //- The first slab of each of T threads' shares in forEachOwner, then slabs(): equal parts of
+    //  the upper lists' words (counted per block of the list at the build, spread evenly within a
+    //  block), each rounded to the first slab that starts at or after it.
+    std::vector<std::size_t> ownerShares(std::size_t T) const {
+        const std::size_t slabs = cells_.slabs(), n = cells_.slabStart(slabs);
+        std::vector<std::size_t> first(T + 1, slabs);
+        first[0] = 0;
+        if (upperBefore_.empty() || upperBefore_.back() == 0) return first;  // thread 0 has them all
+        const auto slabIndices = std::views::iota(std::size_t{0}, slabs);
+        for (std::size_t k = 1; k < T; ++k) {
+            const double target = static_cast<double>(upperBefore_.back()) * k / T;  // below the total
+            const std::size_t block = std::ranges::upper_bound(upperBefore_, target) - upperBefore_.begin() - 1;
+            const double words = static_cast<double>(upperBefore_[block + 1] - upperBefore_[block]);
+            const double part = (target - static_cast<double>(upperBefore_[block])) / words;
+            const std::size_t begin = std::min(n, block * blockSize + static_cast<std::size_t>(part * blockSize));
+            const auto slab = std::ranges::lower_bound(slabIndices, begin, {}, [&](std::size_t s) { return cells_.slabStart(s); });
+            first[k] = slab == slabIndices.end() ? slabs : *slab;
+        }
+        return first;
     }
 
     //- The particles [begin, end) of thread t of T for a loop whose work is in its fluid
